@@ -32,9 +32,9 @@ const ParamSpec* NetworkParams::find(const std::string& key) const {
   return nullptr;
 }
 
-NetworkParams declaredParams(const NetworkDescription& net) {
+NetworkParams declaredParams(const NetworkDescription& net, ocl::Runtime& rt) {
   ParamRecorder recorder;
-  net.declare(ParamScope(recorder));
+  net.declare(rt, ParamScope(recorder));
   return {recorder.specs()};
 }
 
@@ -63,9 +63,9 @@ const NetworkDescription* ModelRegistry::find(const std::string& name) const {
   return nullptr;
 }
 
-std::vector<NetworkMatch> ModelRegistry::match(const checkpoint::StateDict& sd) const {
+std::vector<NetworkMatch> ModelRegistry::match(const checkpoint::StateDict& sd, ocl::Runtime& rt) const {
   std::vector<NetworkMatch> all;
-  for (const auto& n : networks_) all.push_back({&n, checkpoint::compareKeys(declaredParams(n).specs, sd, n.name)});
+  for (const auto& n : networks_) all.push_back({&n, checkpoint::compareKeys(declaredParams(n, rt).specs, sd, n.name)});
   std::stable_sort(all.begin(), all.end(), [](const NetworkMatch& a, const NetworkMatch& b) { return a.score() > b.score(); });
   return all;
 }

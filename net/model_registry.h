@@ -6,6 +6,7 @@
 #include "net/checkpoint/checkpoint_weights.h"
 #include "net/checkpoint/state_dict.h"
 #include "net/checkpoint/weight_source.h"
+#include "cl/runtime.h"
 
 namespace bidacl::net {
 
@@ -23,12 +24,12 @@ class ParamRecorder : public checkpoint::WeightSource {
   std::vector<ParamSpec> specs_;
 };
 
-// A supported network: `declare` builds its layers' parameters into a scope (the same
-// code path that loads a checkpoint or the deterministic weights into it).
+// A supported network: `declare` builds the network on `rt` with its parameters served by
+// a scope: the same code path that loads a checkpoint or the deterministic weights.
 struct NetworkDescription {
   std::string name;     // as the CLI names it, and as ../shared/golden names its folder: "raft", "bidastereo", …
   std::string summary;
-  std::function<void(const ParamScope&)> declare;
+  std::function<void(ocl::Runtime& rt, const ParamScope&)> declare;
 };
 
 struct NetworkParams {
@@ -37,7 +38,7 @@ struct NetworkParams {
   int64_t learnable() const;    // parameters, a tensor declared under several keys once (SPEC §7)
   const ParamSpec* find(const std::string& key) const;
 };
-NetworkParams declaredParams(const NetworkDescription& net);
+NetworkParams declaredParams(const NetworkDescription& net, ocl::Runtime& rt);
 
 // How well a checkpoint fits one network.
 struct NetworkMatch {
@@ -55,7 +56,7 @@ class ModelRegistry {
   const std::vector<NetworkDescription>& networks() const { return networks_; }
   const NetworkDescription* find(const std::string& name) const;
   // Every network compared with the state dict, best fit first.
-  std::vector<NetworkMatch> match(const checkpoint::StateDict& sd) const;
+  std::vector<NetworkMatch> match(const checkpoint::StateDict& sd, ocl::Runtime& rt) const;
 
  private:
   std::vector<NetworkDescription> networks_;

@@ -1,4 +1,4 @@
-add_library(bidacl_test_main STATIC test_main.cpp)
+add_library(bidacl_test_main STATIC test_main.cpp golden.cpp)
 target_link_libraries(bidacl_test_main PUBLIC bidacl_core doctest::doctest)
 target_compile_definitions(bidacl_test_main PUBLIC
   BIDACL_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"

@@ -66,7 +66,7 @@ struct Digest {
 // the aliasing a residual block's layers declare (norm3/bn3 that is also downsample.1).
 // The registry's real entries come from the layer definitions in net/.
 net::NetworkDescription fromKeys(const std::string& name, std::vector<KeyLine> keys) {
-  return {name, "replayed from golden keys.txt", [keys = std::move(keys)](const ParamScope& root) {
+  return {name, "replayed from golden keys.txt", [keys = std::move(keys)](ocl::Runtime&, const ParamScope& root) {
             std::set<std::string> all;
             for (const auto& k : keys) all.insert(k.key);
             // "<block>.<norm>.<leaf>" with "<block>.downsample.1.<leaf>" beside it: one module, two names.
@@ -146,7 +146,7 @@ TEST_CASE("the registry's networks declare the golden key sets and shapes") {
     const std::string path = test::sharedPath("golden/" + n.name + "/keys.txt");
     if (path.empty()) continue;
     CAPTURE(n.name);
-    const net::NetworkParams params = net::declaredParams(n);
+    const net::NetworkParams params = net::declaredParams(n, test::runtime());
     size_t known = 0;
     const auto golden = readKeys(path);
     for (const auto& k : golden)
@@ -169,14 +169,14 @@ TEST_CASE("registry mechanism end to end on networks replayed from keys.txt (tes
   }
   for (const auto& [name, learnable] : kGolden) {
     CAPTURE(name);
-    const auto params = net::declaredParams(*registry.find(name));
+    const auto params = net::declaredParams(*registry.find(name), test::runtime());
     CHECK(params.learnable() == learnable);  // SPEC §7: shared tensors once, no running statistics
     CHECK(params.keys() == readKeys(test::sharedPath(std::string("golden/") + name + "/keys.txt")).size());
   }
 
   // RAFT's deterministic state dict, as the goldens were computed with (norm3 and
   // downsample.1 holding different values), through a safetensors file.
-  const auto raft = net::declaredParams(*registry.find("raft"));
+  const auto raft = net::declaredParams(*registry.find("raft"), test::runtime());
   const checkpoint::StateDict synthesized = detweights::synthesize(raft.specs);
   const std::string file = (std::filesystem::temp_directory_path() / "bidacl_test_raft.safetensors").string();
   checkpoint::writeSafetensors(synthesized, file);
@@ -184,7 +184,7 @@ TEST_CASE("registry mechanism end to end on networks replayed from keys.txt (tes
   std::filesystem::remove(file);
   REQUIRE(sd.size() == raft.keys());
 
-  const auto matches = registry.match(sd);
+  const auto matches = registry.match(sd, test::runtime());
   CHECK(matches.front().network->name == "raft");
   CHECK(matches.front().score() == 1.0);
   CHECK(matches.front().report.ok());
@@ -207,16 +207,16 @@ TEST_CASE("registry mechanism end to end on networks replayed from keys.txt (tes
       return a;
     }
   } compare(sd);
-  registry.find("raft")->declare(ParamScope(compare));
+  registry.find("raft")->declare(test::runtime(), ParamScope(compare));
   CHECK(compare.file.finish().ok());
   CHECK(compare.compared > 100);
   CHECK(compare.aliased == 8);  // cnet.layer{2,3}.0 norm3: weight, bias, running_mean, running_var
 
   // The stabilizer's checkpoint does not fit RAFT: its keys carry raft.model. and more.
-  checkpoint::StateDict wrong = detweights::synthesize(net::declaredParams(*registry.find("bidastabilizer")).specs);
+  checkpoint::StateDict wrong = detweights::synthesize(net::declaredParams(*registry.find("bidastabilizer"), test::runtime()).specs);
   wrong.file = "stabilizer.pth";
   checkpoint::CheckpointWeights strict(wrong, true, "raft");
-  registry.find("raft")->declare(ParamScope(strict));
+  registry.find("raft")->declare(test::runtime(), ParamScope(strict));
   CHECK_THROWS_WITH_AS(strict.finish(), doctest::Contains("stabilizer.pth: does not fit raft"), checkpoint::CheckpointError);
-  CHECK(registry.match(wrong).front().network->name == "bidastabilizer");
+  CHECK(registry.match(wrong, test::runtime()).front().network->name == "bidastabilizer");
 }

@@ -17,6 +17,7 @@ const std::vector<Option> kOptions = {
     {"list", false, "", "list every tensor: key, dtype, shape"},
     {"network", true, "", "compare with this network instead of the best-matching one"},
     {"convert", true, "", "write the (normalised) state dict to this safetensors file"},
+    {"device", true, "", "OpenCL device the networks are declared on (default: BIDACL_DEVICE, first GPU, first device)"},
 };
 
 // A match below this fraction of keys is not a claim about which network the file is.
@@ -58,24 +59,25 @@ const net::NetworkDescription* wantedNetwork(const std::string& name) {
   throw std::invalid_argument("inspect: unknown network '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
 }
 
-void printNetwork(const StateDict& sd, const net::NetworkDescription* wanted) {
+void printNetwork(const StateDict& sd, const net::NetworkDescription* wanted, const std::string& device) {
   const auto& registry = net::ModelRegistry::builtin();
   if (registry.networks().empty()) {
     std::printf("network     none registered in this build yet, so the file is not matched to one\n");
     return;
   }
+  ocl::Runtime rt(device, 1);
   net::NetworkMatch m;
   if (wanted) {
-    m = {wanted, compareKeys(net::declaredParams(*wanted).specs, sd, wanted->name)};
+    m = {wanted, compareKeys(net::declaredParams(*wanted, rt).specs, sd, wanted->name)};
   } else {
-    m = registry.match(sd).front();
+    m = registry.match(sd, rt).front();
     if (m.score() < kPlausible) {
       std::printf("network     none of the %zu registered networks fits; closest: %s, where %s", registry.networks().size(),
                   m.network->name.c_str(), m.report.describe().c_str());
       return;
     }
   }
-  const auto params = net::declaredParams(*m.network);
+  const auto params = net::declaredParams(*m.network, rt);
   std::printf("network     %s (%s learnable parameters): %s", m.network->name.c_str(), grouped(params.learnable()).c_str(),
               m.report.describe().c_str());
 }
@@ -101,7 +103,7 @@ int run(const std::vector<std::string>& argv) {
   std::printf("\ndtypes      %s\n", dtypes.empty() ? "-" : dtypes.c_str());
   std::printf("parameters  %s learnable (each shared tensor once), %s running-statistic values, %zu batch counters\n",
               grouped(s.learnable).c_str(), grouped(s.statistics).c_str(), s.counters);
-  printNetwork(sd, wanted);
+  printNetwork(sd, wanted, args.get("device"));
 
   if (args.flag("list"))
     for (const auto& nt : sd.tensors())
