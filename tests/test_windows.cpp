@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <stdexcept>
 
-#include "video/pipeline/windows.h"
+#include "net/windows.h"
 
 using namespace bidacl::pipeline;
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <vector>
 
-namespace bidacl::pipeline {
+namespace bidacl::net {
 
 // How the release cuts a long video into overlapping windows and which frames of each
 // window it keeps (SPEC §2 for BiDAStabilizer.forward_batch, §3 for
@@ -32,4 +32,4 @@ struct WindowPlan {
 WindowPlan stabilizerWindows(int frames, int windowLength);
 WindowPlan bidastereoWindows(int frames, int windowLength);
 
-}  // namespace bidacl::pipeline
+}  // namespace bidacl::net

@@ -1,9 +1,9 @@
-#include "video/pipeline/windows.h"
+#include "net/windows.h"
 
 #include <stdexcept>
 #include <string>
 
-namespace bidacl::pipeline {
+namespace bidacl::net {
 namespace {
 
 void requireSizes(int frames, int windowLength, const char* who) {
@@ -100,4 +100,4 @@ WindowPlan bidastereoWindows(int frames, int K) {
   return plan;
 }
 
-}  // namespace bidacl::pipeline
+}  // namespace bidacl::net
