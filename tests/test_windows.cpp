@@ -6,7 +6,7 @@
 
 #include "net/windows.h"
 
-using namespace bidacl::pipeline;
+using namespace bidacl::net;
 
 namespace {
 // (first, last) video frame each window emits.
