@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "net/bidastabilizer/bida_stabilizer.h"
+#include "net/searaft/sea_raft.h"
+
 namespace bidacl::net {
 
 ref::HostTensor ParamRecorder::fetch(const ParamSpec& spec) {
@@ -47,6 +50,10 @@ const ModelRegistry& ModelRegistry::builtin() {
   static const ModelRegistry registry = [] {
     ModelRegistry r;
     // Each network of net/ adds itself here as it lands: r.add({name, summary, declare}).
+    r.add({"searaft", "SEA-RAFT-S optical flow (eval-mode batch norm)",
+           [](ocl::Runtime& rt, const ParamScope& s) { SeaRaft(rt, s); }});
+    r.add({"bidastabilizer", "BiDAStabilizer: temporal stabilisation of per-frame disparities (SEA-RAFT-S flows)",
+           [](ocl::Runtime& rt, const ParamScope& s) { BiDAStabilizer(rt, s); }});
     return r;
   }();
   return registry;

@@ -1,0 +1,64 @@
+// SEA-RAFT-S (eval-mode batch norm) against golden/searaft, computed by the release with
+// the deterministic weights of WEIGHTS.md.
+#include <doctest/doctest.h>
+
+#include "net/detweights.h"
+#include "net/searaft/sea_raft.h"
+#include "tests/golden.h"
+#include "tests/support.h"
+
+using namespace bidacl;
+
+namespace {
+
+ocl::Tensor device(ocl::Queue& q, const ref::HostTensor& h, ocl::Shape shape) {
+  ocl::Tensor t(test::runtime(), std::move(shape));
+  t.upload(q, h.data);
+  return t;
+}
+
+ref::HostTensor host(ocl::Queue& q, const ocl::Tensor& t) { return {t.shape(), t.download(q)}; }
+
+// Item k of a golden tensor stacked along its first dimension.
+ref::HostTensor item(const ref::HostTensor& all, int64_t k) {
+  const int64_t n = all.count() / all.dim(0);
+  ocl::Shape shape(all.shape.begin() + 1, all.shape.end());
+  return {shape, std::vector<float>(all.data.begin() + k * n, all.data.begin() + (k + 1) * n)};
+}
+
+}  // namespace
+
+TEST_CASE("SEA-RAFT-S reproduces golden/searaft: every iteration's flow, the info, the final flow") {
+  const auto image1 = test::golden("searaft", "image1.npy"), image2 = test::golden("searaft", "image2.npy");
+  const auto flow = test::golden("searaft", "flow.npy");
+  if (image1.data.empty() || image2.data.empty() || flow.data.empty()) return;
+  auto& rt = test::runtime();
+  auto& q = rt.queue(0);
+  detweights::DeterministicWeights weights;
+  // At 128×256 Auto holds the volume; the 720p path (Features) must give the same numbers.
+  for (net::CorrPath path : {net::CorrPath::Volume, net::CorrPath::Features}) {
+    CAPTURE(path == net::CorrPath::Volume ? "volume" : "features");
+    const net::SeaRaft model(rt, checkpoint::ParamScope(weights), net::NormKind::BatchEval, path);
+    net::SeaRaftTrace trace;
+    const ocl::Tensor out =
+        model.forward(q, device(q, image1, image1.shape), device(q, image2, image2.shape), 4, &trace);
+    test::checkParity("flow", host(q, out), flow);
+    const auto all = test::golden("searaft", "flow_all.npy"), info = test::golden("searaft", "info.npy");
+    if (all.data.empty() || info.data.empty()) continue;
+    REQUIRE(trace.flows.size() == 5);
+    for (int k = 0; k < 5; ++k) test::checkParity("flow_all[" + std::to_string(k) + "]", host(q, trace.flows[k]), item(all, k));
+    test::checkParity("info", host(q, trace.info), info);
+  }
+}
+
+TEST_CASE("SEA-RAFT-S refuses what it cannot compute, naming the tensor") {
+  auto& rt = test::runtime();
+  auto& q = rt.queue(0);
+  detweights::DeterministicWeights weights;
+  const net::SeaRaft model(rt, checkpoint::ParamScope(weights));
+  const ocl::Tensor small(rt, {1, 3, 48, 96}), image(rt, {1, 3, 64, 96}), other(rt, {1, 3, 64, 104});
+  CHECK_THROWS_WITH_AS(model.forward(q, small, small), doctest::Contains("below the 64×64"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(model.forward(q, image, other), doctest::Contains("different shapes"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(model.forward(q, ocl::Tensor(rt, {1, 1, 64, 64}), image), doctest::Contains("image1 must be (1,3,H,W)"),
+                       std::invalid_argument);
+}
