@@ -11,6 +11,7 @@
 #include "net/checkpoint/safetensors.h"
 #include "net/detweights.h"
 #include "net/model_registry.h"
+#include "net/windows.h"
 #include "net/ops/elementwise.h"
 #include "tests/golden.h"
 #include "tests/support.h"

@@ -37,7 +37,8 @@ TEST_CASE("SEA-RAFT-S reproduces golden/searaft: every iteration's flow, the inf
   detweights::DeterministicWeights weights;
   // At 128×256 Auto holds the volume; the 720p path (Features) must give the same numbers.
   for (net::CorrPath path : {net::CorrPath::Volume, net::CorrPath::Features}) {
-    CAPTURE(path == net::CorrPath::Volume ? "volume" : "features");
+    const std::string pathName = path == net::CorrPath::Volume ? "volume" : "features";
+    CAPTURE(pathName);
     const net::SeaRaft model(rt, checkpoint::ParamScope(weights), net::NormKind::BatchEval, path);
     net::SeaRaftTrace trace;
     const ocl::Tensor out =
