@@ -65,8 +65,10 @@ Tensor Tensor::reshaped(Shape shape) const {
 // Transfers are enqueued non-blocking and then waited on: on PoCL a blocking transfer
 // whose queue waits for another queue spins for seconds (measured: 36 s instead of 0.4 s).
 void Tensor::upload(Queue& q, const float* data) const {
-  const size_t item = static_cast<size_t>(itemCount());
-  const size_t items = shape_.empty() ? 1 : static_cast<size_t>(shape_[0]);
+  // A contiguous tensor is one transfer (a 1-D tensor has one-element items: per-item
+  // writes made uploading a conv's weights take minutes).
+  const size_t item = static_cast<size_t>(contiguous() ? count() : itemCount());
+  const size_t items = contiguous() ? 1 : static_cast<size_t>(shape_[0]);
   Events wait, done;
   storage_->takeHazards(wait);
   for (size_t n = 0; n < items; ++n) {
@@ -91,8 +93,8 @@ void Tensor::upload(Queue& q, const std::vector<float>& data) const {
 
 std::vector<float> Tensor::download(Queue& q, const Events& wait) const {
   std::vector<float> out(static_cast<size_t>(count()));
-  const size_t item = static_cast<size_t>(itemCount());
-  const size_t items = shape_.empty() ? 1 : static_cast<size_t>(shape_[0]);
+  const size_t item = static_cast<size_t>(contiguous() ? count() : itemCount());
+  const size_t items = contiguous() ? 1 : static_cast<size_t>(shape_[0]);
   Events done;
   for (size_t n = 0; n < items; ++n) {
     ::cl::Event e;
