@@ -3,8 +3,8 @@
 // kernels that take the time. Figures only.
 //   bench_stabilizer [--case 720p|small|all]
 // 720p: T=10 at 720×1280, run at 736×1280 as forward pads it to /32; small: T=50 at
-// 256×512. Each case runs once with T=2 first
-// (program builds, first-touch allocations), then measured.
+// 256×512. A 2-frame 128×256 window runs first (program builds), then each case is
+// measured once (first-touch allocations included).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -83,9 +83,9 @@ void printTop(const char* what, const Phase& p, int units, const char* unit) {
 
 void run(ocl::Runtime& rt, const net::BiDAStabilizer& model, int64_t T, int64_t H, int64_t W) {
   auto& q = rt.queue(0);
-  {
+  {  // program builds (cached on disk across runs) on a small window
     ocl::Tensor video, disp;
-    scene(rt, 2, H, W, video, disp);
+    scene(rt, 2, 128, 256, video, disp);
     model.stabilize(q, disp, model.flows(q, video));
     q.finish();
   }

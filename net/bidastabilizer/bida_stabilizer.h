@@ -45,8 +45,6 @@ class BiDAStabilizer {
   ocl::Tensor forwardBatch(ocl::Queue& q, const ocl::Tensor& video, const ocl::Tensor& disp,
                            int kernelSize = 50) const;
 
-  const SeaRaft& flowNet() const { return raft_; }
-
  private:
   static constexpr int kChannels = 48;
   // [Dprev[i], D[i], Dnext[i]] into x3 (1,3,H,W).

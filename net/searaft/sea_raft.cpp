@@ -69,8 +69,16 @@ void SeaRaft::upsample(ocl::Queue& q, const ocl::Tensor& net, const ocl::Tensor&
 void SeaRaft::flow(ocl::Queue& q, const ocl::Tensor& pair, const ocl::Tensor& fmap1, const ocl::Tensor& fmap2,
                    int iters, const ocl::Tensor& out, SeaRaftTrace* trace) const {
   if (iters < 0) throw std::invalid_argument("SeaRaft: iters must be ≥ 0, got " + std::to_string(iters));
+  if (pair.rank() != 4 || pair.dim(0) != 1 || pair.dim(1) != 6 || pair.dim(2) % 8 || pair.dim(3) % 8)
+    throw std::invalid_argument("SeaRaft: the normalised pair must be (1,6,H,W) with H, W divisible by 8, got " +
+                                ocl::shapeString(pair.shape()));
   ocl::Runtime& rt = pair.runtime();
   const int64_t H = pair.dim(2), W = pair.dim(3), h = H / 8, w = W / 8;
+  const ocl::Shape fmapShape{1, 256, h, w};
+  if (fmap1.shape() != fmapShape || fmap2.shape() != fmapShape || out.shape() != ocl::Shape{1, 2, H, W})
+    throw std::invalid_argument("SeaRaft: features " + ocl::shapeString(fmap1.shape()) + ", " +
+                                ocl::shapeString(fmap2.shape()) + " and output " + ocl::shapeString(out.shape()) +
+                                " do not fit the pair " + ocl::shapeString(pair.shape()));
   // [net | context | motion]: the update block reads its concat in place.
   ocl::Tensor state(rt, {1, 3 * kDim, h, w});
   initConv_.forward(q, cnet_.forward(q, pair), state.channels(0, 2 * kDim));
