@@ -92,10 +92,8 @@ void BiDAStabilizer::featureInput(ocl::Queue& q, const ocl::Tensor& disp, const 
 }
 
 void BiDAStabilizer::head(ocl::Queue& q, const ocl::Tensor& hb, const ocl::Tensor& g, const ocl::Tensor& disp,
-                          const ocl::Tensor& out) const {
-  ocl::Runtime& rt = hb.runtime();
-  const int64_t H = hb.dim(2), W = hb.dim(3);
-  ocl::Tensor fused(rt, {1, kChannels, H, W}), hr(rt, {1, convHr_.outChannels(), H, W});
+                          const ocl::Tensor& fused, const ocl::Tensor& out) const {
+  ocl::Tensor hr(hb.runtime(), {1, convHr_.outChannels(), hb.dim(2), hb.dim(3)});
   fusion_.backward.forward(q, hb, fused);
   fusion_.forward.forward(q, g, fused, ops::Act::LeakyReLU01, &fused);
   convHr_.forward(q, fused, hr, ops::Act::LeakyReLU01);
@@ -152,7 +150,7 @@ ocl::Tensor BiDAStabilizer::stabilize(ocl::Queue& q, const ocl::Tensor& disp, co
     g = ocl::Tensor(rt, {1, kChannels, H, W});
     forwardResblocks_.forward(q, x96, g);
     if (trace) ops::copy(q, g, trace->forwardStates.items(i, 1));
-    head(q, hb[i], g, disp.items(i, 1), out.items(i, 1));
+    head(q, hb[i], g, disp.items(i, 1), features, out.items(i, 1));  // x96 is free until the next frame
     hb[i] = ocl::Tensor();
   }
   return out;

@@ -50,9 +50,10 @@ class BiDAStabilizer {
   // [Dprev[i], D[i], Dnext[i]] into x3 (1,3,H,W).
   void featureInput(ocl::Queue& q, const ocl::Tensor& disp, const Flows& flows, int64_t i,
                     const ocl::Tensor& x3) const;
-  // out (1,1,H,W) = −(conv_last(LReLU(conv_hr(LReLU(fusion(concat(hb, g)))))) + D).
+  // out (1,1,H,W) = −(conv_last(LReLU(conv_hr(LReLU(fusion(concat(hb, g)))))) + D);
+  // fused (1,48,H,W) is scratch for fusion's output.
   void head(ocl::Queue& q, const ocl::Tensor& hb, const ocl::Tensor& g, const ocl::Tensor& disp,
-            const ocl::Tensor& out) const;
+            const ocl::Tensor& fused, const ocl::Tensor& out) const;
 
   SeaRaft raft_;
   ResidualBlocksWithInputConv featExtract_, backwardResblocks_, forwardResblocks_;
