@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "net/raft/raft.h"
+#include "net/raftstereo/raft_stereo.h"
+
 namespace bidacl::net {
 
 ref::HostTensor ParamRecorder::fetch(const ParamSpec& spec) {
@@ -47,6 +50,10 @@ const ModelRegistry& ModelRegistry::builtin() {
   static const ModelRegistry registry = [] {
     ModelRegistry r;
     // Each network of net/ adds itself here as it lands: r.add({name, summary, declare}).
+    r.add({"raft", "RAFT (large) optical flow, BiDAStereo's flow network",
+           [](ocl::Runtime& rt, const ParamScope& s) { Raft(rt, s); }});
+    r.add({"raftstereo", "RAFT-Stereo (release configuration), the per-frame stereo method",
+           [](ocl::Runtime& rt, const ParamScope& s) { RaftStereo(rt, s); }});
     return r;
   }();
   return registry;

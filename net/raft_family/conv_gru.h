@@ -1,0 +1,35 @@
+#pragma once
+#include <string>
+
+#include "net/checkpoint/weight_source.h"
+#include "net/ops/conv.h"
+
+namespace bidacl::net {
+using checkpoint::ParamScope;
+
+// A convolutional GRU of the RAFT family (RAFT's and RAFT-Stereo's `ConvGRU`, each half
+// of RAFT's `SepConvGRU`): with hx = concat(h, x),
+//   z = σ(convz(hx) + cz), r = σ(convr(hx) + cr), q = tanh(convq(concat(r·h, x)) + cq),
+//   h = (1 − z)·h + z·q,
+// the context terms (cz, cr, cq) only in RAFT-Stereo. Keys `convz<suffix>`,
+// `convr<suffix>`, `convq<suffix>`, each (hidden, hidden + input, kh, kw). convz and
+// convr run as one convolution of 2·hidden outputs (they read the same input).
+class ConvGRU {
+ public:
+  ConvGRU(ocl::Runtime& rt, const ParamScope& scope, int hidden, int input, int kh = 3, int kw = 3,
+          const std::string& suffix = "");
+
+  int hidden() const { return hidden_; }
+  // h (1, hidden, H, W), updated in place. hx (1, hidden + input, H, W) holds x in its
+  // channels [hidden, hidden + input); its first `hidden` channels are the GRU's scratch
+  // (h, then r·h), so the caller writes x there once and the halves of a SepConvGRU can
+  // share one buffer. context: (1, 3·hidden, H, W) = concat(cz, cr, cq), or null.
+  ::cl::Event forward(ocl::Queue& q, const ocl::Tensor& h, const ocl::Tensor& hx, const ocl::Tensor* context = nullptr,
+                      const ocl::Events& wait = {}) const;
+
+ private:
+  int hidden_;
+  ops::Conv2d zr_, q_;
+};
+
+}  // namespace bidacl::net

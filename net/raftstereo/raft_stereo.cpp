@@ -1,0 +1,90 @@
+#include "net/raftstereo/raft_stereo.h"
+
+#include <stdexcept>
+
+#include "net/ops/convex_upsample.h"
+#include "net/ops/correlation.h"
+#include "net/ops/elementwise.h"
+#include "net/ops/pad.h"
+
+namespace bidacl::net {
+namespace {
+
+constexpr int kLevels = 4, kCorrChannels = 4 * 9, kHidden = BasicMultiUpdateBlock::kHidden;
+
+BasicEncoderConfig featureEncoder() {
+  BasicEncoderConfig c;
+  c.norm = NormKind::Instance;
+  c.stemStride = 1;
+  c.layer3Stride = 2;
+  c.outputDim = 256;
+  return c;
+}
+
+std::vector<ops::Conv2d> contextConvs(ocl::Runtime& rt, const ParamScope& scope) {
+  std::vector<ops::Conv2d> convs;
+  for (int l = 0; l < 3; ++l) {
+    const ParamScope s = scope.sub(std::to_string(l));
+    convs.emplace_back(rt, s.get("weight", {3 * kHidden, kHidden, 3, 3}), s.get("bias", {3 * kHidden}));
+  }
+  return convs;
+}
+
+}  // namespace
+
+RaftStereo::RaftStereo(ocl::Runtime& rt, const ParamScope& scope)
+    : fnet_(rt, scope.sub("fnet"), featureEncoder()),
+      cnet_(rt, scope.sub("cnet"), NormKind::BatchEval),
+      contextZqrConvs_(contextConvs(rt, scope.sub("context_zqr_convs"))),
+      updateBlock_(rt, scope.sub("update_block"), kCorrChannels) {}
+
+ocl::Tensor RaftStereo::forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,
+                                Trace* trace) const {
+  const ocl::Shape& s = left.shape();
+  if (s.size() != 4 || s[0] != 1 || s[1] != 3 || right.shape() != s)
+    throw std::invalid_argument("RaftStereo: images must be two (1,3,H,W) tensors of one size, got " +
+                                ocl::shapeString(s) + " and " + ocl::shapeString(right.shape()));
+  if (iters < 1) throw std::invalid_argument("RaftStereo: iters must be at least 1, got " + std::to_string(iters));
+  ocl::Runtime& rt = *q.runtime;
+  const ops::Padding pad = ops::inputPadderPadding(s[2], s[3], kDivisor);
+  const ocl::Shape padded = ops::paddedShape(s, pad);
+  ocl::Tensor images(rt, {2, 3, padded[2], padded[3]});
+  ops::pad(q, left, images.items(0, 1), pad);
+  ops::pad(q, right, images.items(1, 1), pad);
+  ops::affine(q, images, images, 2.f / 255.f, -1.f);
+
+  const auto cnet = cnet_.forward(q, images.items(0, 1));
+  const ocl::Tensor fmaps = fnet_.forward(q, images);
+  const ocl::Tensor f1 = fmaps.items(0, 1), f2 = fmaps.items(1, 1);
+
+  std::array<ocl::Tensor, 3> hidden, context;
+  for (int l = 0; l < 3; ++l) {
+    const ocl::Tensor& init = cnet[l][0];
+    hidden[l] = ocl::Tensor(rt, init.shape());
+    ops::activation(q, init, hidden[l], ops::Act::Tanh);
+    ocl::Tensor inp(rt, cnet[l][1].shape());
+    ops::activation(q, cnet[l][1], inp, ops::Act::ReLU);
+    context[l] = ocl::Tensor(rt, contextZqrConvs_[l].outputShape(inp.shape()));
+    contextZqrConvs_[l].forward(q, inp, context[l]);
+  }
+
+  const ops::RowCorrPyramid pyramid = ops::rowPyramid(q, f1, f2, kLevels);
+  const int64_t h4 = f1.dim(2), w4 = f1.dim(3);
+  ocl::Tensor flow(rt, {1, 2, h4, w4}), corr(rt, {1, kCorrChannels, h4, w4});
+  ops::fill(q, flow, 0.f);
+  const auto buffers = BasicMultiUpdateBlock::Buffers::make(rt, hidden);
+  for (int i = 0; i < iters; ++i) {
+    ops::rowLookup(q, pyramid, flow, corr);
+    updateBlock_.forward(q, hidden, buffers, context, corr, flow);
+  }
+  const ocl::Tensor mask = updateBlock_.upsampleMask(q, hidden[0]);
+  ocl::Tensor up(rt, {1, 1, padded[2], padded[3]});
+  ops::convexUpsample(q, flow.channels(0, 1), mask, up, 4, 4.f);
+  if (trace) *trace = {f1, f2, cnet, flow};
+  if (pad.none()) return up;
+  ocl::Tensor out(rt, {1, 1, s[2], s[3]});
+  ops::unpad(q, up, out, pad);
+  return out;
+}
+
+}  // namespace bidacl::net

@@ -1,0 +1,97 @@
+// RAFT-Stereo (release configuration) against golden/raftstereo (deterministic weights,
+// 4 iterations, 128×256), the checkpoint path, and sizes not divisible by 32.
+#include <doctest/doctest.h>
+
+#include "net/checkpoint/error.h"
+#include "net/raftstereo/raft_stereo.h"
+#include "tests/golden.h"
+#include "tests/network_checks.h"
+
+using namespace bidacl;
+
+namespace {
+
+constexpr int kGoldenIters = 4;
+
+struct Inputs {
+  ref::HostTensor left, right;
+  bool ok() const { return !left.data.empty() && !right.data.empty(); }
+};
+
+Inputs goldenInputs() {
+  return {test::golden("raftstereo", "image_left.npy"), test::golden("raftstereo", "image_right.npy")};
+}
+
+ref::HostTensor run(const net::RaftStereo& net, const Inputs& in, int iters, net::RaftStereo::Trace* trace = nullptr) {
+  auto& q = test::runtime().queue(0);
+  return test::toHost(q, net.forward(q, test::toDevice(q, in.left), test::toDevice(q, in.right), iters, trace));
+}
+
+ref::HostTensor cropped(const ref::HostTensor& im, int h, int w) {
+  ref::HostTensor r({1, 3, h, w});
+  for (int c = 0; c < 3; ++c)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) r(0, c, y, x) = im(0, c, y, x);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("RAFT-Stereo reproduces every golden tensor") {
+  const Inputs in = goldenInputs();
+  if (!in.ok()) return;
+  auto& q = test::runtime().queue(0);
+  detweights::DeterministicWeights weights;
+  const net::RaftStereo net(test::runtime(), checkpoint::ParamScope(weights));
+  net::RaftStereo::Trace trace;
+  const ref::HostTensor flow = run(net, in, kGoldenIters, &trace);
+  test::checkParity("flow_up", flow, test::golden("raftstereo", "flow_up.npy"));
+  test::checkParity("flow_low", test::toHost(q, trace.flowLow), test::golden("raftstereo", "flow_low.npy"));
+  auto compare = [&](const std::string& name, const ocl::Tensor& t) {
+    const ref::HostTensor g = test::golden("raftstereo", name + ".npy");
+    if (!g.data.empty()) test::checkParity(name, test::toHost(q, t), g);
+  };
+  compare("fnet_left", trace.fnetLeft);
+  compare("fnet_right", trace.fnetRight);
+  for (int l = 0; l < 3; ++l)
+    for (int k = 0; k < 2; ++k) compare("cnet_l" + std::to_string(l) + "_" + std::to_string(k), trace.cnet[l][k]);
+}
+
+TEST_CASE("RAFT-Stereo loads a synthesized checkpoint strictly and refuses RAFT's") {
+  const Inputs in = goldenInputs();
+  if (!in.ok()) return;
+  test::TempDir dir;
+  const checkpoint::StateDict sd = test::synthesizedCheckpoint("raftstereo", dir);
+  checkpoint::CheckpointWeights fromFile(sd, true, "raftstereo");
+  const net::RaftStereo loaded(test::runtime(), checkpoint::ParamScope(fromFile));
+  CHECK(fromFile.finish().ok());
+  detweights::DeterministicWeights weights;
+  const net::RaftStereo direct(test::runtime(), checkpoint::ParamScope(weights));
+  const ref::HostTensor a = run(loaded, in, 2), b = run(direct, in, 2);
+  CHECK(a.data == b.data);
+
+  const checkpoint::StateDict other = test::synthesizedCheckpoint("raft", dir);
+  checkpoint::CheckpointWeights wrong(other, true, "raftstereo");
+  const std::string message = test::errorOf([&] {
+    const net::RaftStereo net(test::runtime(), checkpoint::ParamScope(wrong));
+    wrong.finish();
+  });
+  CHECK(message.find("context_zqr_convs.0.weight") != std::string::npos);      // missing
+  CHECK(message.find("update_block.gru.convz1.weight") != std::string::npos);  // unexpected
+  CHECK(message.find("update_block.mask.2.weight") != std::string::npos);      // mis-shaped
+  CHECK_THROWS_AS(wrong.finish(), checkpoint::CheckpointError);
+}
+
+TEST_CASE("RAFT-Stereo pads to /32 and crops back") {
+  const Inputs in = goldenInputs();
+  if (!in.ok()) return;
+  detweights::DeterministicWeights weights;
+  const net::RaftStereo net(test::runtime(), checkpoint::ParamScope(weights));
+  const ref::HostTensor flow = run(net, {cropped(in.left, 100, 250), cropped(in.right, 100, 250)}, 2);
+  CHECK(flow.shape == ocl::Shape{1, 1, 100, 250});
+  CHECK(test::allFinite(flow));
+  auto& q = test::runtime().queue(0);
+  CHECK(test::errorOf([&] {
+          net.forward(q, ocl::Tensor(test::runtime(), {1, 3, 64, 64}), ocl::Tensor(test::runtime(), {2, 3, 64, 64}));
+        }).find("one size") != std::string::npos);
+}
