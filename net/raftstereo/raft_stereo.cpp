@@ -34,7 +34,7 @@ std::vector<ops::Conv2d> contextConvs(ocl::Runtime& rt, const ParamScope& scope)
 
 RaftStereo::RaftStereo(ocl::Runtime& rt, const ParamScope& scope)
     : fnet_(rt, scope.sub("fnet"), featureEncoder()),
-      cnet_(rt, scope.sub("cnet"), NormKind::BatchEval),
+      cnet_(rt, scope.sub("cnet"), MultiEncoderLayout::RaftStereo, NormKind::BatchEval),
       contextZqrConvs_(contextConvs(rt, scope.sub("context_zqr_convs"))),
       updateBlock_(rt, scope.sub("update_block"), kCorrChannels) {}
 
