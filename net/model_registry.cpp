@@ -6,6 +6,8 @@
 
 #include "net/raft/raft.h"
 #include "net/raftstereo/raft_stereo.h"
+#include "net/bidastabilizer/bida_stabilizer.h"
+#include "net/searaft/sea_raft.h"
 
 namespace bidacl::net {
 
@@ -54,6 +56,10 @@ const ModelRegistry& ModelRegistry::builtin() {
            [](ocl::Runtime& rt, const ParamScope& s) { Raft(rt, s); }});
     r.add({"raftstereo", "RAFT-Stereo (release configuration), the per-frame stereo method",
            [](ocl::Runtime& rt, const ParamScope& s) { RaftStereo(rt, s); }});
+    r.add({"searaft", "SEA-RAFT-S optical flow (eval-mode batch norm)",
+           [](ocl::Runtime& rt, const ParamScope& s) { SeaRaft(rt, s); }});
+    r.add({"bidastabilizer", "BiDAStabilizer: temporal stabilisation of per-frame disparities (SEA-RAFT-S flows)",
+           [](ocl::Runtime& rt, const ParamScope& s) { BiDAStabilizer(rt, s); }});
     return r;
   }();
   return registry;
