@@ -1,0 +1,153 @@
+#include "net/bidastereo/cascade.h"
+
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+
+#include "net/bidastereo/tfcl.h"
+#include "net/ops/convex_upsample.h"
+#include "net/ops/copy.h"
+#include "net/ops/pool.h"
+#include "net/ops/resize.h"
+
+namespace bidacl::net {
+namespace {
+
+constexpr int kFactors[] = {4, 2, 1};  // 1/16, 1/8, 1/4
+
+ocl::Tensor perFrame(ocl::Queue& q, const ocl::Tensor& bcthw) {
+  const ocl::Shape& s = bcthw.shape();
+  ocl::Tensor out(*q.runtime, {s[2], s[1], s[3], s[4]});
+  ops::transposeNC(q, bcthw.reshaped({s[1], s[2], s[3], s[4]}), out);
+  return out;
+}
+
+ocl::Tensor copyOf(ocl::Queue& q, const ocl::Tensor& x) {
+  ocl::Tensor out(*q.runtime, x.shape());
+  ops::copy(q, x, out);
+  return out;
+}
+
+ocl::Tensor resizedFlows(ocl::Queue& q, const ocl::Tensor& flows, int h, int w, int factor) {
+  if (flows.empty() || factor == 1) return flows;
+  ocl::Tensor out(*q.runtime, {flows.dim(0), 2, h, w});
+  ops::resizeBilinear(q, flows, out, true, 1.f / factor);
+  return out;
+}
+
+}  // namespace
+
+Cascade::Cascade(ocl::Runtime& rt, const ParamScope& scope, int frameChunk)
+    : update_(rt, scope.sub("update_block")), chunk_(frameChunk) {
+  if (frameChunk < 1) throw std::invalid_argument("Cascade: frameChunk must be at least 1");
+}
+
+void Cascade::initContext(ocl::Queue& q, ScaleState& s, const ocl::Tensor& left, int factor) const {
+  ocl::Runtime& rt = *q.runtime;
+  const ops::PoolParams pool = ops::PoolParams::square(factor, factor);
+  for (int t0 = 0; t0 < s.frames; t0 += chunk_) {
+    const int n = std::min(chunk_, s.frames - t0);
+    for (const auto& [c0, act, dst] : {std::tuple{0, ops::Act::Tanh, s.net()},
+                                       std::tuple{kHidden, ops::Act::ReLU, s.inp()}}) {
+      ocl::Tensor a(rt, {n, kHidden, left.dim(2), left.dim(3)});
+      ops::activation(q, left.items(t0, n).channels(c0, kHidden), a, act);
+      if (factor > 1) {
+        ocl::Tensor p(rt, ops::avgPoolShape(a.shape(), pool));
+        ops::avgPool(q, a, p, pool);
+        a = p;
+      }
+      ops::transposeNC(q, a, frameRange(dst, t0, n));
+    }
+  }
+}
+
+ocl::Tensor Cascade::upsampled(ocl::Queue& q, const ScaleState& s) const {
+  ocl::Tensor up(*q.runtime, {s.frames, 1, 4 * s.h, 4 * s.w});
+  for (int t0 = 0; t0 < s.frames; t0 += chunk_) {
+    const int n = std::min(chunk_, s.frames - t0);
+    const ocl::Tensor mask = update_.mask(q, s, t0, n);
+    ops::convexUpsample(q, s.disp.items(t0, n).channels(0, 1), mask, up.items(t0, n), 4, 4.f);
+  }
+  return up;
+}
+
+ocl::Tensor Cascade::forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right,
+                             const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters,
+                             CascadeProbe* probe) const {
+  ocl::Runtime& rt = *q.runtime;
+  if (left.rank() != 4 || left.dim(1) != 256 || left.dim(2) % 8 || left.dim(3) % 8)
+    throw std::invalid_argument("BiDAStereo cascade: features must be (T,256,h,w) with h, w divisible by 8, got " +
+                                ocl::shapeString(left.shape()));
+  if (iters < 2) throw std::invalid_argument("BiDAStereo cascade: needs at least 2 iterations, got " +
+                                             std::to_string(iters));
+  const int frames = static_cast<int>(left.dim(0)), h4 = static_cast<int>(left.dim(2)),
+            w4 = static_cast<int>(left.dim(3));
+  TFCL tfcl(left, right, flowsForward, flowsBackward);
+
+  std::optional<ScaleState> previous;
+  ocl::Tensor previousUp, output;
+  for (const int factor : kFactors) {
+    const int h = h4 / factor, w = w4 / factor;
+    ScaleState s(rt, frames, h, w);
+    s.flowsForward = resizedFlows(q, flowsForward, h, w, factor);
+    s.flowsBackward = resizedFlows(q, flowsBackward, h, w, factor);
+    initContext(q, s, left, factor);
+    tfcl.setScale(q, factor);
+    ops::fill(q, s.disp, 0.f);
+    if (previous) {
+      ops::resizeBilinear(q, previousUp, s.disp.channels(0, 1), true, static_cast<float>(h) / previousUp.dim(2));
+      ops::resizeBilinear(q, previous->hiddenState(), s.mhs[s.current], true, 1.f);
+    } else {
+      const std::vector<float>& init = update_.encoder().initialHiddenState();
+      for (int c = 0; c < kHiddenState; ++c) ops::fill(q, s.mhs[s.current].channels(c, 1), init[c]);
+    }
+    previous.reset();
+    previousUp = ocl::Tensor();
+
+    const int count = factor > 1 ? iters / 2 : iters;
+    for (int itr = 0; itr < count; ++itr) {
+      const ops::CorrWindow window = itr % 2 == 0 ? ops::CorrWindow::Row1x9 : ops::CorrWindow::Box3x3;
+      const bool record = itr == 0 && probe && probe->updateCalls;
+      CascadeProbe::UpdateCall call;
+      if (record) {
+        call.net = perFrame(q, s.net());
+        call.inp = perFrame(q, s.inp());
+        call.flow = copyOf(q, s.disp);
+        call.mhs = copyOf(q, s.hiddenState());
+        call.corr = ocl::Tensor(rt, {frames, kCorr, h, w});
+      }
+      for (int t0 = 0; t0 < frames; t0 += chunk_) {
+        const int n = std::min(chunk_, frames - t0);
+        ocl::Tensor corr(rt, {n, kCorr, h, w});
+        tfcl.forward(q, s.disp.items(t0, n), t0, corr, window);
+        if (record) ops::copy(q, corr, call.corr.items(t0, n));
+        update_.motion(q, s, corr, t0);
+      }
+      update_.update(q, s);
+      if (record) {
+        call.outNet = perFrame(q, s.net());
+        call.outDelta = perFrame(q, s.delta);
+        call.outMhs = copyOf(q, s.hiddenState());
+        call.outMask = update_.mask(q, s, 0, frames);
+        probe->firstCalls.push_back(std::move(call));
+      }
+      const bool last = itr == count - 1;
+      if (!last && !(probe && probe->predictions)) continue;
+      ocl::Tensor up = upsampled(q, s);
+      if (probe && probe->predictions) {
+        if (factor == 1) {
+          probe->predictionList.push_back(copyOf(q, up));
+        } else {
+          ocl::Tensor full(rt, {frames, 1, 4 * h4, 4 * w4});
+          ops::resizeBilinear(q, up, full, true, static_cast<float>(4 * h4) / up.dim(2));
+          probe->predictionList.push_back(full);
+        }
+      }
+      if (last) (factor == 1 ? output : previousUp) = up;
+    }
+    previous.emplace(std::move(s));
+  }
+  return output;
+}
+
+}  // namespace bidacl::net

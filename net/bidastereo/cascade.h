@@ -1,0 +1,47 @@
+#pragma once
+#include <vector>
+
+#include "net/bidastereo/update_block.h"
+
+namespace bidacl::net {
+
+// What a cascade run leaves for the tests (no copies are made without one).
+struct CascadeProbe {
+  // Every iteration's prediction, (T,1,H,W) signed x at full resolution, 1/16 first.
+  bool predictions = false;
+  std::vector<ocl::Tensor> predictionList;
+  // The first update_block call of each scale (1/16, 1/8, 1/4), per-frame (T,C,h,w).
+  struct UpdateCall {
+    ocl::Tensor net, inp, corr, flow, mhs, outNet, outMask, outDelta, outMhs;
+  };
+  bool updateCalls = false;
+  std::vector<UpdateCall> firstCalls;
+};
+
+// BiDAStereo's coarse-to-fine refinement (SPEC §3) on one window, from the features and
+// flows at 1/4: iters/2 iterations at 1/16, iters/2 at 1/8, iters at 1/4, the disparity
+// and M carried across scales, net and inp restarting from the pooled context. The
+// per-frame work (TFCL, the motion encoder, the masks) runs `frameChunk` frames at a
+// time, so its temporaries do not grow with T.
+class Cascade {
+ public:
+  Cascade(ocl::Runtime& rt, const ParamScope& scope, int frameChunk = 4);
+
+  // left, right (T,256,H/4,W/4) fnet features, H/4 and W/4 divisible by 8; flows
+  // (T−1,2,H/4,W/4) in 1/4-resolution pixels (empty when T = 1). Returns (T,1,H,W), the
+  // signed x disparity-flow (negative = disparity) after the last iteration.
+  ocl::Tensor forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right,
+                      const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters,
+                      CascadeProbe* probe = nullptr) const;
+
+  const UpdateBlock& updateBlock() const { return update_; }
+
+ private:
+  void initContext(ocl::Queue& q, ScaleState& s, const ocl::Tensor& left, int factor) const;
+  // The ×4 convex upsampling of disp.x with the current masks: (T,1,4h,4w).
+  ocl::Tensor upsampled(ocl::Queue& q, const ScaleState& s) const;
+  UpdateBlock update_;
+  int chunk_;
+};
+
+}  // namespace bidacl::net

@@ -1,0 +1,42 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "net/checkpoint/weight_source.h"
+#include "net/ops/conv.h"
+
+namespace bidacl::net {
+using checkpoint::ParamScope;
+
+// BiDAStereo's `update_block.gru` (SPEC §3): three separable GRU steps over B,C,T,H,W,
+// horizontal (1,1,·), vertical (1,·,1), then along time (·,1,1):
+//   z = σ(Cz(hx)), r = σ(Cr(hx)), q = tanh(Cq(concat(r·h, x))), h = (1−z)·h + z·q
+// with hx = concat(h, x). Step 1's Cz and Cr are the large-kernel pair Conv3d (1,1,15),
+// GELU, Conv3d (1,1,5) (`convz1.0`, `convz1.2`); every other gate is one Conv3d of 5 taps.
+class SKSepConvGRU3D {
+ public:
+  SKSepConvGRU3D(ocl::Runtime& rt, const ParamScope& scope);
+
+  // gru (1,512,T,h,w) in the layout of scale_state.h: h is updated in place, x is read,
+  // the last 128 channels are overwritten (r·h). scratch (1,256,T,h,w) is overwritten.
+  void forward(ocl::Queue& q, const ocl::Tensor& gru, const ocl::Tensor& scratch) const;
+
+ private:
+  struct Gate {
+    ops::Conv3d first;
+    std::optional<ops::Conv3d> second;  // after a GELU, in the large-kernel gates
+  };
+  struct Step {
+    Gate z, r;
+    ops::Conv3d q;  // input channels reordered to the (x, r·h) of the GRU tensor
+  };
+  static Gate gate(ocl::Runtime& rt, const ParamScope& scope, const std::string& name, int kernel, int axis,
+                   bool large);
+  static Step step(ocl::Runtime& rt, const ParamScope& scope, int index, int axis);
+  void forward(ocl::Queue& q, const Gate& g, const ocl::Tensor& hx, const ocl::Tensor& hidden,
+               const ocl::Tensor& out) const;
+  std::vector<Step> steps_;
+};
+
+}  // namespace bidacl::net
