@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include "net/bidastereo/cascade.h"
+#include "net/bidastereo/fnet.h"
 #include "net/detweights.h"
 #include "net/ops/copy.h"
 #include "net/ops/resize.h"
@@ -85,6 +86,31 @@ void checkUpdateCall(const std::string& scale, int chunk) {
   test::checkParity(p + "out_mask", toHost(q, block.mask(q, s, 0, frames)), test::golden(kFolder, p + "out_mask.npy"));
 }
 
+// Channels [0, c) of a per-frame (T,C,h,w) host tensor (the golden keeps 32 of 128 at 1/4).
+ref::HostTensor firstChannels(const ref::HostTensor& t, int64_t c) {
+  const int64_t frames = t.dim(0), plane = t.dim(2) * t.dim(3);
+  ref::HostTensor r({frames, c, t.dim(2), t.dim(3)});
+  for (int64_t f = 0; f < frames; ++f)
+    std::copy_n(&t.data[f * t.dim(1) * plane], c * plane, &r.data[f * c * plane]);
+  return r;
+}
+
+ref::HostTensor stacked(ocl::Queue& q, const std::vector<ocl::Tensor>& ts) {
+  ref::HostTensor r;
+  for (const auto& t : ts) {
+    const std::vector<float> v = t.download(q);
+    r.data.insert(r.data.end(), v.begin(), v.end());
+  }
+  r.shape = {static_cast<int64_t>(r.data.size())};
+  return r;
+}
+
+// The golden video (1,T,3,H,W) as (T,3,H,W) on the device.
+ocl::Tensor video(ocl::Queue& q, const std::string& file) {
+  const ref::HostTensor g = test::golden(kFolder, file);
+  return toDevice(q, g, {g.dim(1), g.dim(2), g.dim(3), g.dim(4)});
+}
+
 }  // namespace
 
 TEST_CASE("update_block reproduces its first call at 1/16 (all frames in one pass)") { checkUpdateCall("s16", 4); }
@@ -92,3 +118,50 @@ TEST_CASE("update_block reproduces its first call at 1/16 (encoder in chunks of 
   checkUpdateCall("s16", 3);
 }
 TEST_CASE("update_block reproduces its first call at 1/8") { checkUpdateCall("s8", 2); }
+
+TEST_CASE("fnet and the cascade from the golden flows reproduce every intermediate, the predictions and the output") {
+  auto& rt = test::runtime();
+  auto& q = rt.queue();
+  if (test::golden(kFolder, "fnet_left_f0.npy").data.empty()) return;
+  Weights weights;
+  const net::Fnet fnet(rt, weights.root.sub("fnet"), 3);
+  const ocl::Tensor left = fnet.forward(q, video(q, "input_left.npy"));
+  const ocl::Tensor right = fnet.forward(q, video(q, "input_right.npy"));
+  test::checkParity("fnet_left_f0", toHost(q, left.items(0, 1)), test::golden(kFolder, "fnet_left_f0.npy"));
+  test::checkParity("fnet_right_f3", toHost(q, right.items(3, 1)), test::golden(kFolder, "fnet_right_f3.npy"));
+
+  const int h4 = static_cast<int>(left.dim(2)), w4 = static_cast<int>(left.dim(3));
+  for (const int chunk : {3}) {  // chunks of 3 frames: a full and a short one, both window edges
+    CAPTURE(chunk);
+    const net::Cascade cascade(rt, weights.root, chunk);
+    net::CascadeProbe probe;
+    probe.predictions = true;
+    probe.updateCalls = true;
+    const ocl::Tensor out = cascade.forward(q, left, right, flowsAt(q, "flows_forward.npy", h4, w4),
+                                            flowsAt(q, "flows_backward.npy", h4, w4), 4, &probe);
+    REQUIRE(probe.firstCalls.size() == 3);
+    const char* scales[] = {"s16", "s8", "s4"};
+    for (int i = 0; i < 3; ++i) {
+      const auto& c = probe.firstCalls[i];
+      const std::string p = std::string("update_") + scales[i] + "_";
+      const bool cut = i == 2;  // at 1/4 the golden keeps net and inp channels 0..31
+      const auto hidden = [&](const ocl::Tensor& t) {
+        const ref::HostTensor h = toHost(q, t);
+        return cut ? firstChannels(h, 32) : h;
+      };
+      const std::string suffix = cut ? "_c32" : "";
+      test::checkParity(p + "net" + suffix, hidden(c.net), test::golden(kFolder, p + "net" + suffix + ".npy"));
+      test::checkParity(p + "inp" + suffix, hidden(c.inp), test::golden(kFolder, p + "inp" + suffix + ".npy"));
+      test::checkParity(p + "corr", toHost(q, c.corr), test::golden(kFolder, p + "corr.npy"));
+      test::checkParity(p + "flow", toHost(q, c.flow), test::golden(kFolder, p + "flow.npy"));
+      if (i > 0) test::checkParity(p + "mhs", toHost(q, c.mhs), test::golden(kFolder, p + "mhs.npy"));
+      test::checkParity(p + "out_net" + suffix, hidden(c.outNet),
+                        test::golden(kFolder, p + "out_net" + suffix + ".npy"));
+      test::checkParity(p + "out_mask", toHost(q, c.outMask), test::golden(kFolder, p + "out_mask.npy"));
+      test::checkParity(p + "out_delta", toHost(q, c.outDelta), test::golden(kFolder, p + "out_delta.npy"));
+      test::checkParity(p + "out_mhs", toHost(q, c.outMhs), test::golden(kFolder, p + "out_mhs.npy"));
+    }
+    test::checkParity("predictions", stacked(q, probe.predictionList), test::golden(kFolder, "predictions.npy"));
+    test::checkParity("output", toHost(q, out), test::golden(kFolder, "output.npy"));
+  }
+}
