@@ -131,37 +131,35 @@ TEST_CASE("fnet and the cascade from the golden flows reproduce every intermedia
   test::checkParity("fnet_right_f3", toHost(q, right.items(3, 1)), test::golden(kFolder, "fnet_right_f3.npy"));
 
   const int h4 = static_cast<int>(left.dim(2)), w4 = static_cast<int>(left.dim(3));
-  for (const int chunk : {3}) {  // chunks of 3 frames: a full and a short one, both window edges
-    CAPTURE(chunk);
-    const net::Cascade cascade(rt, weights.root, chunk);
-    net::CascadeProbe probe;
-    probe.predictions = true;
-    probe.updateCalls = true;
-    const ocl::Tensor out = cascade.forward(q, left, right, flowsAt(q, "flows_forward.npy", h4, w4),
-                                            flowsAt(q, "flows_backward.npy", h4, w4), 4, &probe);
-    REQUIRE(probe.firstCalls.size() == 3);
-    const char* scales[] = {"s16", "s8", "s4"};
-    for (int i = 0; i < 3; ++i) {
-      const auto& c = probe.firstCalls[i];
-      const std::string p = std::string("update_") + scales[i] + "_";
-      const bool cut = i == 2;  // at 1/4 the golden keeps net and inp channels 0..31
-      const auto hidden = [&](const ocl::Tensor& t) {
-        const ref::HostTensor h = toHost(q, t);
-        return cut ? firstChannels(h, 32) : h;
-      };
-      const std::string suffix = cut ? "_c32" : "";
-      test::checkParity(p + "net" + suffix, hidden(c.net), test::golden(kFolder, p + "net" + suffix + ".npy"));
-      test::checkParity(p + "inp" + suffix, hidden(c.inp), test::golden(kFolder, p + "inp" + suffix + ".npy"));
-      test::checkParity(p + "corr", toHost(q, c.corr), test::golden(kFolder, p + "corr.npy"));
-      test::checkParity(p + "flow", toHost(q, c.flow), test::golden(kFolder, p + "flow.npy"));
-      if (i > 0) test::checkParity(p + "mhs", toHost(q, c.mhs), test::golden(kFolder, p + "mhs.npy"));
-      test::checkParity(p + "out_net" + suffix, hidden(c.outNet),
-                        test::golden(kFolder, p + "out_net" + suffix + ".npy"));
-      test::checkParity(p + "out_mask", toHost(q, c.outMask), test::golden(kFolder, p + "out_mask.npy"));
-      test::checkParity(p + "out_delta", toHost(q, c.outDelta), test::golden(kFolder, p + "out_delta.npy"));
-      test::checkParity(p + "out_mhs", toHost(q, c.outMhs), test::golden(kFolder, p + "out_mhs.npy"));
-    }
-    test::checkParity("predictions", stacked(q, probe.predictionList), test::golden(kFolder, "predictions.npy"));
-    test::checkParity("output", toHost(q, out), test::golden(kFolder, "output.npy"));
+  // Chunks of 3 frames: one full and one short chunk, touching both ends of the window.
+  const net::Cascade cascade(rt, weights.root, 3);
+  net::CascadeProbe probe;
+  probe.predictions = true;
+  probe.updateCalls = true;
+  const ocl::Tensor out = cascade.forward(q, left, right, flowsAt(q, "flows_forward.npy", h4, w4),
+                                          flowsAt(q, "flows_backward.npy", h4, w4), 4, &probe);
+  REQUIRE(probe.firstCalls.size() == 3);
+  const char* scales[] = {"s16", "s8", "s4"};
+  for (int i = 0; i < 3; ++i) {
+    const auto& c = probe.firstCalls[i];
+    const std::string p = std::string("update_") + scales[i] + "_";
+    const bool cut = i == 2;  // at 1/4 the golden keeps net and inp channels 0..31
+    const auto hidden = [&](const ocl::Tensor& t) {
+      const ref::HostTensor h = toHost(q, t);
+      return cut ? firstChannels(h, 32) : h;
+    };
+    const std::string suffix = cut ? "_c32" : "";
+    test::checkParity(p + "net" + suffix, hidden(c.net), test::golden(kFolder, p + "net" + suffix + ".npy"));
+    test::checkParity(p + "inp" + suffix, hidden(c.inp), test::golden(kFolder, p + "inp" + suffix + ".npy"));
+    test::checkParity(p + "corr", toHost(q, c.corr), test::golden(kFolder, p + "corr.npy"));
+    test::checkParity(p + "flow", toHost(q, c.flow), test::golden(kFolder, p + "flow.npy"));
+    if (i > 0) test::checkParity(p + "mhs", toHost(q, c.mhs), test::golden(kFolder, p + "mhs.npy"));
+    test::checkParity(p + "out_net" + suffix, hidden(c.outNet),
+                      test::golden(kFolder, p + "out_net" + suffix + ".npy"));
+    test::checkParity(p + "out_mask", toHost(q, c.outMask), test::golden(kFolder, p + "out_mask.npy"));
+    test::checkParity(p + "out_delta", toHost(q, c.outDelta), test::golden(kFolder, p + "out_delta.npy"));
+    test::checkParity(p + "out_mhs", toHost(q, c.outMhs), test::golden(kFolder, p + "out_mhs.npy"));
   }
+  test::checkParity("predictions", stacked(q, probe.predictionList), test::golden(kFolder, "predictions.npy"));
+  test::checkParity("output", toHost(q, out), test::golden(kFolder, "output.npy"));
 }
