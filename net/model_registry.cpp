@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "net/bidastereo/bida_stereo.h"
 #include "net/raft/raft.h"
 #include "net/raftstereo/raft_stereo.h"
 
@@ -54,6 +55,8 @@ const ModelRegistry& ModelRegistry::builtin() {
            [](ocl::Runtime& rt, const ParamScope& s) { Raft(rt, s); }});
     r.add({"raftstereo", "RAFT-Stereo (release configuration), the per-frame stereo method",
            [](ocl::Runtime& rt, const ParamScope& s) { RaftStereo(rt, s); }});
+    r.add({"bidastereo", "BiDAStereo (TFCL, 3-D update block, its RAFT under raft.model), the video stereo method",
+           [](ocl::Runtime& rt, const ParamScope& s) { BiDAStereo(rt, s); }});
     return r;
   }();
   return registry;

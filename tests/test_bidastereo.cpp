@@ -1,8 +1,10 @@
 // BiDAStereo (net/bidastereo) against the release's golden tensors, deterministic weights.
 #include <doctest/doctest.h>
 
-#include "net/bidastereo/cascade.h"
-#include "net/bidastereo/fnet.h"
+#include "net/bidastereo/bida_stereo.h"
+#include "net/checkpoint/checkpoint_weights.h"
+#include "net/checkpoint/safetensors.h"
+#include "net/model_registry.h"
 #include "net/detweights.h"
 #include "net/ops/copy.h"
 #include "net/ops/resize.h"
@@ -105,10 +107,20 @@ ref::HostTensor stacked(ocl::Queue& q, const std::vector<ocl::Tensor>& ts) {
   return r;
 }
 
-// The golden video (1,T,3,H,W) as (T,3,H,W) on the device.
-ocl::Tensor video(ocl::Queue& q, const std::string& file) {
-  const ref::HostTensor g = test::golden(kFolder, file);
-  return toDevice(q, g, {g.dim(1), g.dim(2), g.dim(3), g.dim(4)});
+// A golden video, (1,T,3,H,W) or (T,3,H,W), as (T,3,H,W) on the device.
+ocl::Tensor video(ocl::Queue& q, const std::string& folder, const std::string& file) {
+  const ref::HostTensor g = test::golden(folder, file);
+  const int o = static_cast<int>(g.shape.size()) - 4;
+  return toDevice(q, g, {g.dim(o), g.dim(o + 1), g.dim(o + 2), g.dim(o + 3)});
+}
+ocl::Tensor video(ocl::Queue& q, const std::string& file) { return video(q, kFolder, file); }
+
+// One BiDAStereo with the deterministic weights for every end-to-end case (building it
+// uploads 12M parameters).
+const net::BiDAStereo& network() {
+  static Weights weights;
+  static const net::BiDAStereo model(test::runtime(), weights.root, 3);
+  return model;
 }
 
 }  // namespace
@@ -162,4 +174,73 @@ TEST_CASE("fnet and the cascade from the golden flows reproduce every intermedia
   }
   test::checkParity("predictions", stacked(q, probe.predictionList), test::golden(kFolder, "predictions.npy"));
   test::checkParity("output", toHost(q, out), test::golden(kFolder, "output.npy"));
+}
+
+TEST_CASE("BiDAStereo end to end: its RAFT flows, fnet and the output of golden/bidastereo") {
+  auto& q = test::runtime().queue();
+  if (test::golden(kFolder, "output.npy").data.empty()) return;
+  net::BiDAStereo::Trace trace;
+  trace.cascade.predictions = true;
+  const ocl::Tensor out = network().forward(q, video(q, "input_left.npy"), video(q, "input_right.npy"), 4, &trace);
+  test::checkParity("flows_forward", toHost(q, trace.flowsForward), test::golden(kFolder, "flows_forward.npy"));
+  test::checkParity("flows_backward", toHost(q, trace.flowsBackward), test::golden(kFolder, "flows_backward.npy"));
+  test::checkParity("fnet_left_f0", toHost(q, trace.leftFeatures.items(0, 1)), test::golden(kFolder, "fnet_left_f0.npy"));
+  test::checkParity("predictions", stacked(q, trace.cascade.predictionList), test::golden(kFolder, "predictions.npy"));
+  test::checkParity("output", toHost(q, out), test::golden(kFolder, "output.npy"));
+}
+
+TEST_CASE("BiDAStereo forward_batch_test pads to /32 and crops back (golden/bidastereo_batch)") {
+  auto& q = test::runtime().queue();
+  const std::string folder = "bidastereo_batch";
+  const ref::HostTensor golden = test::golden(folder, "output.npy");
+  if (golden.data.empty()) return;
+  const ocl::Tensor out = network().forwardBatchTest(q, video(q, folder, "input_left.npy"),
+                                                     video(q, folder, "input_right.npy"), 4, 14);
+  test::checkParity("bidastereo_batch output", toHost(q, out), golden);
+}
+
+TEST_CASE("BiDAStereo forward_batch_test over windows: appended last frame, short last window (golden/bidastereo_windows)") {
+  auto& q = test::runtime().queue();
+  const std::string folder = "bidastereo_windows";
+  const ref::HostTensor golden = test::golden(folder, "output.npy");
+  if (golden.data.empty()) return;
+  const ocl::Tensor out = network().forwardBatchTest(q, video(q, folder, "input_left.npy"),
+                                                     video(q, folder, "input_right.npy"), 4, 4);
+  test::checkParity("bidastereo_windows output", toHost(q, out), golden);
+}
+
+TEST_CASE("a synthesized BiDAStereo checkpoint loads strictly; RAFT's is refused by name") {
+  auto& rt = test::runtime();
+  const net::ModelRegistry& registry = net::ModelRegistry::builtin();
+  const net::NetworkParams params = net::declaredParams(*registry.find("bidastereo"), rt);
+  CHECK(params.learnable() == 12161552);
+  test::TempDir dir;
+  checkpoint::writeSafetensors(detweights::synthesize(params.specs), dir / "bidastereo.safetensors");
+  const checkpoint::StateDict sd = checkpoint::loadStateDict(dir / "bidastereo.safetensors");
+  {
+    checkpoint::CheckpointWeights weights(sd, true, "bidastereo");
+    const net::BiDAStereo model(rt, checkpoint::ParamScope(weights));
+    CHECK(weights.finish().ok());
+  }
+  // The file serves the recipe's values: one tensor of each part.
+  checkpoint::CheckpointWeights served(sd, false, "bidastereo");
+  for (const char* key : {"update_block.gru.convq3.weight", "raft.model.fnet.conv1.bias", "fnet.conv2.weight"}) {
+    CAPTURE(key);
+    const checkpoint::ParamSpec* spec = params.find(key);
+    REQUIRE(spec);
+    CHECK(served.fetch(*spec).data == detweights::values(key, spec->shape));
+  }
+
+  const net::NetworkParams raft = net::declaredParams(*registry.find("raft"), rt);
+  checkpoint::writeSafetensors(detweights::synthesize(raft.specs), dir / "raft.safetensors");
+  const checkpoint::StateDict other = checkpoint::loadStateDict(dir / "raft.safetensors");
+  const std::string message = test::errorOf([&] {
+    checkpoint::CheckpointWeights weights(other, true, "bidastereo");
+    const net::BiDAStereo model(rt, checkpoint::ParamScope(weights));
+    weights.finish();
+  });
+  CAPTURE(message);
+  CHECK(message.find("bidastereo") != std::string::npos);
+  CHECK(message.find("update_block.gru.convz1.0.weight") != std::string::npos);
+  CHECK(message.find("raft.model.fnet.conv1.weight") != std::string::npos);
 }

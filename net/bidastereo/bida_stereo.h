@@ -1,0 +1,49 @@
+#pragma once
+#include "net/bidastereo/cascade.h"
+#include "net/bidastereo/fnet.h"
+#include "net/raft/raft.h"
+
+namespace bidacl::net {
+
+// BiDAStereo (SPEC §3): `fnet` on the left and right frames at 1/4, RAFT (`raft.model`)
+// for the flows between consecutive right frames, then the coarse-to-fine cascade with
+// TFCL and the 3-D update block over the whole window.
+class BiDAStereo {
+ public:
+  static constexpr int kDivisor = 32;    // InputPadder of the release's wrapper
+  static constexpr int kRaftIters = 10;  // the flows the release computes
+
+  // Intermediates for the tests (golden/bidastereo), at the padded size.
+  struct Trace {
+    ocl::Tensor leftFeatures, rightFeatures;   // (T,256,H/4,W/4)
+    ocl::Tensor flowsForward, flowsBackward;   // (T−1,2,H/4,W/4), SPEC §1 directions, ×0.25
+    CascadeProbe cascade;
+  };
+
+  // frameChunk: frames per pass of the per-frame parts (fnet, TFCL, motion encoder,
+  // masks); it bounds their temporaries, not the result.
+  BiDAStereo(ocl::Runtime& rt, const ParamScope& scope, int frameChunk = 4);
+
+  // One window: left/right (T,3,H,W) RGB 0..255 → (T,1,H,W) signed x (negative = disparity).
+  ocl::Tensor forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters = 20,
+                      Trace* trace = nullptr) const;
+  // The release's forward_batch_test: windows of kernelSize frames (net/windows.h
+  // bidastereoWindows), each frame once → (T,1,H,W) POSITIVE disparity.
+  ocl::Tensor forwardBatchTest(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters = 20,
+                               int kernelSize = 20) const;
+
+  const Fnet& fnet() const { return fnet_; }
+  // RAFT flows between consecutive frames of `right` (T ≥ 2, padded), resized to 1/4
+  // (×0.25): forward[i] = flow(i+1 → i), backward[i] = flow(i → i+1).
+  void flows(ocl::Queue& q, const ocl::Tensor& right, ocl::Tensor& forward, ocl::Tensor& backward) const;
+  const Cascade& cascade() const { return cascade_; }
+
+ private:
+  ocl::Tensor forwardPadded(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,
+                            Trace* trace) const;
+  Fnet fnet_;
+  Raft raft_;
+  Cascade cascade_;
+};
+
+}  // namespace bidacl::net
