@@ -4,9 +4,10 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "net/bidastabilizer/bida_stabilizer.h"
+#include "net/bidastereo/bida_stereo.h"
 #include "net/raft/raft.h"
 #include "net/raftstereo/raft_stereo.h"
-#include "net/bidastabilizer/bida_stabilizer.h"
 #include "net/searaft/sea_raft.h"
 
 namespace bidacl::net {
@@ -60,6 +61,8 @@ const ModelRegistry& ModelRegistry::builtin() {
            [](ocl::Runtime& rt, const ParamScope& s) { SeaRaft(rt, s); }});
     r.add({"bidastabilizer", "BiDAStabilizer: temporal stabilisation of per-frame disparities (SEA-RAFT-S flows)",
            [](ocl::Runtime& rt, const ParamScope& s) { BiDAStabilizer(rt, s); }});
+    r.add({"bidastereo", "BiDAStereo (TFCL, 3-D update block, its RAFT under raft.model), the video stereo method",
+           [](ocl::Runtime& rt, const ParamScope& s) { BiDAStereo(rt, s); }});
     return r;
   }();
   return registry;
