@@ -1,6 +1,6 @@
 #include "net/raft/basic_update_block.h"
 
-namespace bidacl::net {
+namespace bidacl::net::raft {
 
 BasicUpdateBlock::BasicUpdateBlock(ocl::Runtime& rt, const ParamScope& scope, int corrChannels)
     : encoder_(rt, scope.sub("encoder"), {corrChannels, 256, 192, 128, 64}),
@@ -16,4 +16,4 @@ BasicUpdateBlock::BasicUpdateBlock(ocl::Runtime& rt, const ParamScope& scope, in
   return flowHead_.forward(q, h, flow, &flow);
 }
 
-}  // namespace bidacl::net
+}  // namespace bidacl::net::raft

@@ -3,9 +3,9 @@
 #include "net/raft_family/flow_head.h"
 #include "net/raft_family/motion_encoder.h"
 
-namespace bidacl::net {
+namespace bidacl::net::raft {
 
-// RAFT's BasicUpdateBlock (SPEC §5): motion encoder, SepConvGRU on concat(inp, motion),
+// RAFT's BasicUpdateBlock (SPEC §5; SEA-RAFT has its own of the same name, hence the namespace): motion encoder, SepConvGRU on concat(inp, motion),
 // flow head; the upsampling mask on request (only the last iteration's is used).
 class BasicUpdateBlock {
  public:
@@ -29,4 +29,4 @@ class BasicUpdateBlock {
   MaskHead mask_;
 };
 
-}  // namespace bidacl::net
+}  // namespace bidacl::net::raft

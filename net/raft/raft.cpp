@@ -68,7 +68,7 @@ ocl::Tensor Raft::forward(ocl::Queue& q, const ocl::Tensor& image1, const ocl::T
   const ocl::Tensor f1 = fmaps.items(0, 1), f2 = fmaps.items(1, 1);
   const ocl::Tensor cnet = cnet_.forward(q, images.items(0, 1));
   const int64_t h8 = cnet.dim(2), w8 = cnet.dim(3);
-  using UB = BasicUpdateBlock;
+  using UB = raft::BasicUpdateBlock;
   ocl::Tensor h(rt, {1, UB::kHidden, h8, w8}), hx(rt, {1, UB::kInputChannels, h8, w8});
   ops::activation(q, cnet.channels(0, UB::kHidden), h, ops::Act::Tanh);
   ops::activation(q, cnet.channels(UB::kHidden, UB::kContext), hx.channels(UB::kHidden, UB::kContext),

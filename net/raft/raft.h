@@ -39,7 +39,7 @@ class Raft {
 
  private:
   BasicEncoder fnet_, cnet_;
-  BasicUpdateBlock updateBlock_;
+  raft::BasicUpdateBlock updateBlock_;
   RaftCorrelation correlation_;
 };
 
