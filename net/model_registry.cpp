@@ -5,6 +5,9 @@
 #include <unordered_set>
 
 #include "net/bidastabilizer/bida_stabilizer.h"
+#include "net/bidastereo/bida_stereo.h"
+#include "net/raft/raft.h"
+#include "net/raftstereo/raft_stereo.h"
 #include "net/searaft/sea_raft.h"
 
 namespace bidacl::net {
@@ -50,10 +53,16 @@ const ModelRegistry& ModelRegistry::builtin() {
   static const ModelRegistry registry = [] {
     ModelRegistry r;
     // Each network of net/ adds itself here as it lands: r.add({name, summary, declare}).
+    r.add({"raft", "RAFT (large) optical flow, BiDAStereo's flow network",
+           [](ocl::Runtime& rt, const ParamScope& s) { Raft(rt, s); }});
+    r.add({"raftstereo", "RAFT-Stereo (release configuration), the per-frame stereo method",
+           [](ocl::Runtime& rt, const ParamScope& s) { RaftStereo(rt, s); }});
     r.add({"searaft", "SEA-RAFT-S optical flow (eval-mode batch norm)",
            [](ocl::Runtime& rt, const ParamScope& s) { SeaRaft(rt, s); }});
     r.add({"bidastabilizer", "BiDAStabilizer: temporal stabilisation of per-frame disparities (SEA-RAFT-S flows)",
            [](ocl::Runtime& rt, const ParamScope& s) { BiDAStabilizer(rt, s); }});
+    r.add({"bidastereo", "BiDAStereo (TFCL, 3-D update block, its RAFT under raft.model), the video stereo method",
+           [](ocl::Runtime& rt, const ParamScope& s) { BiDAStereo(rt, s); }});
     return r;
   }();
   return registry;
