@@ -1,6 +1,8 @@
 // BiDAStereo on one window: wall time of each stage and the device memory the buffer
 // pool held (peak of live tensors, and peak reserved from the driver, which adds the
-// free lists of the other sizes). Deterministic weights, synthetic frames.
+// free lists of the other sizes). Deterministic weights, synthetic frames, zero flows
+// (RAFT has its own bench); fnet and the cascade take the padded size, so H and W must
+// be divisible by 32 (720p runs as 736×1280, as BiDAStereo pads it).
 //   bench_bidastereo [T=20] [H=256] [W=512] [iters=20]
 // Figures, not pass/fail.
 #include <algorithm>
