@@ -64,8 +64,9 @@ ocl::Tensor Raft::forward(ocl::Queue& q, const ocl::Tensor& image1, const ocl::T
   ops::pad(q, image2, images.items(1, 1), pad);
   ops::affine(q, images, images, 2.f / 255.f, -1.f);
 
-  const ocl::Tensor fmaps = fnet_.forward(q, images);
-  const ocl::Tensor f1 = fmaps.items(0, 1), f2 = fmaps.items(1, 1);
+  // One image at a time (instance norm is per item, so the result is the release's
+  // batched one): the full-resolution stem maps of only one image are alive at once.
+  const ocl::Tensor f1 = fnet_.forward(q, images.items(0, 1)), f2 = fnet_.forward(q, images.items(1, 1));
   const ocl::Tensor cnet = cnet_.forward(q, images.items(0, 1));
   const int64_t h8 = cnet.dim(2), w8 = cnet.dim(3);
   using UB = raft::BasicUpdateBlock;

@@ -54,8 +54,9 @@ ocl::Tensor RaftStereo::forward(ocl::Queue& q, const ocl::Tensor& left, const oc
   ops::affine(q, images, images, 2.f / 255.f, -1.f);
 
   const auto cnet = cnet_.forward(q, images.items(0, 1));
-  const ocl::Tensor fmaps = fnet_.forward(q, images);
-  const ocl::Tensor f1 = fmaps.items(0, 1), f2 = fmaps.items(1, 1);
+  // One image at a time (instance norm is per item, so the result is the release's
+  // batched one): the full-resolution stem maps of only one image are alive at once.
+  const ocl::Tensor f1 = fnet_.forward(q, images.items(0, 1)), f2 = fnet_.forward(q, images.items(1, 1));
 
   std::array<ocl::Tensor, 3> hidden, context;
   for (int l = 0; l < 3; ++l) {
