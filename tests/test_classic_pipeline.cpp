@@ -153,6 +153,34 @@ TEST_CASE("one chunk, many chunks and causal mode agree where their windows agre
   CHECK(score(scene, c, T, H, W, true).at("disp_temp_epe_mean") > 0);
 }
 
+TEST_CASE("chunk k's filter passes share a graph with chunk k+1's SGBM and flows") {
+  const int T = 8, H = 40, W = 160;
+  MovingBoxScene scene(T, H, W);
+  pipeline::ClassicOptions o;
+  o.chunk = 3;
+  o.lookahead = 2;
+  pipeline::RunReport report;
+  runMethod(scene, o, T, H, W, &report);
+  // Chunks [0, 3) (look-ahead to 5), [3, 6) (to 8), [6, 8). The report lists nodes in
+  // graph order: the first graph matches frames 0–4, the second filters chunk 0 and
+  // matches frames 5–7, the third filters chunk 1.
+  std::vector<std::string> order;
+  for (const auto& n : report.nodes) order.push_back(n.name);
+  auto at = [&](const std::string& name) {
+    const auto it = std::find(order.begin(), order.end(), name);
+    REQUIRE(it != order.end());
+    return it - order.begin();
+  };
+  CHECK(at("stereo 4") < at("forward 0"));
+  CHECK(at("forward 2") < at("stereo 5"));
+  CHECK(at("stereo 7") < at("forward 3"));
+  CHECK(at("flow 6") < at("forward 3"));
+  // Every frame is matched and every pair's flow computed once across the overlap.
+  CHECK(report.byKind.at("sgbm").count == T);
+  CHECK(report.byKind.at("flow").count == T - 1);
+  CHECK(report.byKind.at("write").count == T);
+}
+
 TEST_CASE("the pipeline refuses what it cannot filter") {
   MovingBoxScene one(1, 32, 96);
   pipeline::ClassicOptions o;

@@ -4,33 +4,38 @@
 #include "cl/runtime.h"
 #include "video/cli/args.h"
 #include "video/cli/commands.h"
+#include "video/cli/network_options.h"
 #include "video/cli/progress.h"
 #include "video/cli/run_options.h"
+#include "video/pipeline/network_methods.h"
 
 namespace bidacl::cli {
 namespace {
 
+std::string methodList() {
+  std::string list = "sgbm, sgbm+filter";
+  for (const auto& m : pipeline::networkMethods()) list += std::string(", ") + m.name;
+  return list;
+}
+
 std::vector<Option> options() {
   std::vector<Option> o = {
-      {"method", true, "sgbm+filter", "sgbm (OpenCV StereoSGBM per frame) or sgbm+filter (with the bidirectional alignment filter)"},
+      {"method", true, "sgbm+filter", "sgbm (OpenCV StereoSGBM per frame), sgbm+filter (with the bidirectional alignment filter)" +
+                                          std::string(pipeline::networkMethods().empty() ? "" : ", or a network method") +
+                                          ": " + methodList()},
       {"chunk", true, "20", "frames per chunk of the filter (device memory is bounded by chunk + look-ahead)"},
       {"lookahead", true, "10", "frames past a chunk where its backward pass starts"},
       {"causal", false, "", "live mode: emit each frame once --lookahead later frames are in"},
   };
-  for (const auto& group : {inputOptions(), outputOptions(), runtimeOptions()}) o.insert(o.end(), group.begin(), group.end());
+  for (const auto& group : {networkOptions(), inputOptions(), outputOptions(), runtimeOptions()})
+    o.insert(o.end(), group.begin(), group.end());
   return o;
 }
 
-int run(const std::vector<std::string>& argv) {
-  Args args("run", options(), argv);
-  const std::string method = args.get("method");
-  if (method != "sgbm" && method != "sgbm+filter")
-    throw std::invalid_argument("--method '" + method + "' is not available (sgbm, sgbm+filter)");
-  InputSize original;
-  auto source = openInput(args, original);
-  auto settings = outputSettings(args);
-  ocl::Runtime rt(args.get("device"));
-  if (args.has("max-memory")) rt.pool().setLimit(static_cast<size_t>(args.getDouble("max-memory") * 1e6));
+int runClassic(const Args& args, const std::string& method, ocl::Runtime& rt, input::StereoSource& source,
+               InputSize original, const output::OutputOptions& settings) {
+  for (const auto& o : networkOptions())
+    if (args.has(o.name)) throw std::invalid_argument(method + " is weight-free: --" + o.name + " is for the network methods");
   pipeline::ClassicOptions o;
   o.filter = method == "sgbm+filter";
   o.chunk = args.getInt("chunk");
@@ -39,21 +44,17 @@ int run(const std::vector<std::string>& argv) {
   // A device that runs out of memory gets the run again with half the chunk, down to one
   // frame; the outputs start over, so nothing of the failed attempt is kept.
   while (true) {
-    output::OutputSet outputs(settings, source->frameCount(), original.height, original.width);
-    o.confidence = confidenceSink(outputs, *source, original);
-    Progress progress(method, source->frameCount(), args.flag("quiet"));
+    output::OutputSet outputs(settings, source.frameCount(), original.height, original.width);
+    o.confidence = confidenceSink(outputs, source, original);
+    Progress progress(method, source.frameCount(), args.flag("quiet"));
     try {
-      const auto report = pipeline::runClassic(rt, *source, o, resizingSink(outputs, *source, original, progress));
+      const auto report = pipeline::runClassic(rt, source, o, resizingSink(outputs, source, original, progress));
       progress.done();
       outputs.finish();
       reportRun(args, method, report);
       return 0;
     } catch (const std::exception& e) {
-      const std::string what = e.what();
-      const bool outOfMemory = what.find("CL_MEM_OBJECT_ALLOCATION_FAILURE") != std::string::npos ||
-                               what.find("CL_OUT_OF_RESOURCES") != std::string::npos ||
-                               what.find("CL_OUT_OF_HOST_MEMORY") != std::string::npos;
-      if (!outOfMemory || o.chunk <= 1 || !o.filter) throw;
+      if (!pipeline::isOutOfMemory(e) || o.chunk <= 1 || !o.filter) throw;
       o.chunk /= 2;
       o.lookahead = std::min(o.lookahead, o.chunk);
       std::fprintf(stderr, "bidacl run: the device ran out of memory; retrying with --chunk %d --lookahead %d\n",
@@ -63,13 +64,65 @@ int run(const std::vector<std::string>& argv) {
   }
 }
 
+int runNetworkMethod(const Args& args, const pipeline::NetworkMethod& method, ocl::Runtime& rt,
+                     input::StereoSource& source, InputSize original, const output::OutputOptions& settings) {
+  for (const char* classic : {"chunk", "lookahead", "causal"})
+    if (args.has(classic)) throw std::invalid_argument(std::string("--") + classic + " is for sgbm+filter; " + method.name + " takes --window");
+  if (settings.confidence) throw std::invalid_argument("--confidence is available for sgbm and sgbm+filter only");
+  auto network = networkSettings(args);
+  if (network.iters == 0) network.iters = method.defaultIters;
+  int window = network.window >= 0 ? network.window : method.defaultWindow;
+  const auto built = method.build(rt, network);
+  const auto load = built->loader(source);
+  const int T = source.frameCount(), H = source.height(), W = source.width();
+  // As for the classic methods: out of device memory, the run starts over with half the
+  // window, down to the method's smallest.
+  while (true) {
+    output::OutputSet outputs(settings, T, original.height, original.width);
+    Progress progress(method.name, T, args.flag("quiet"));
+    pipeline::NetworkRunOptions o;
+    o.frames = resizingSink(outputs, source, original, progress);
+    try {
+      const auto report = pipeline::runNetwork(rt, H, W, load, built->stages(T, H, W, window), o);
+      progress.done();
+      outputs.finish();
+      reportRun(args, method.name, report);
+      return 0;
+    } catch (const std::exception& e) {
+      if (!pipeline::isOutOfMemory(e)) throw;
+      const int smaller = pipeline::smallerWindow(window, T, method.minimumWindow);
+      if (smaller == 0)
+        throw std::runtime_error(std::string(e.what()) + " (with a window of " + std::to_string(window) +
+                                 " frames; smaller windows do not help)");
+      std::fprintf(stderr, "bidacl run: the device ran out of memory; retrying with --window %d\n", smaller);
+      window = smaller;
+      rt.pool().trim();
+    }
+  }
+}
+
+int run(const std::vector<std::string>& argv) {
+  Args args("run", options(), argv);
+  const std::string method = args.get("method");
+  const auto* network = pipeline::findNetworkMethod(method);
+  if (method != "sgbm" && method != "sgbm+filter" && !network)
+    throw std::invalid_argument("--method '" + method + "' is not available (" + methodList() + ")");
+  InputSize original;
+  auto source = openInput(args, original);
+  auto settings = outputSettings(args);
+  ocl::Runtime rt(args.get("device"));
+  if (args.has("max-memory")) rt.pool().setLimit(static_cast<size_t>(args.getDouble("max-memory") * 1e6));
+  if (network) return runNetworkMethod(args, *network, rt, *source, original, settings);
+  return runClassic(args, method, rt, *source, original, settings);
+}
+
 }  // namespace
 
 Command runCommand() {
   return {"run", "disparity video from a stereo video", helpText("run",
           "Computes a temporally consistent disparity video from a rectified stereo video and\n"
           "writes one disparity map per input frame (named after the frame), plus depth,\n"
-          "previews, slices and point clouds on request. Methods: sgbm, sgbm+filter.",
+          "previews, slices and point clouds on request. Methods: " + methodList() + ".",
           options()), run};
 }
 

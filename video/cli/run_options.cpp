@@ -60,7 +60,7 @@ std::vector<Option> outputOptions() {
 std::vector<Option> runtimeOptions() {
   return {
       {"device", true, "", "OpenCL device: 'P:D' or part of its name (default: BIDACL_DEVICE, first GPU, first device)"},
-      {"max-memory", true, "", "device memory budget in MB for live tensors (a run that needs more retries with smaller chunks)"},
+      {"max-memory", true, "", "device memory budget in MB for live tensors (a run that needs more retries with smaller chunks or windows)"},
       {"trace", true, "", "write a Chrome trace (chrome://tracing, Perfetto) of every node to this file"},
       {"summary", true, "", "write the JSON summary to this file instead of stdout"},
       {"quiet", false, "", "no progress on stderr"},

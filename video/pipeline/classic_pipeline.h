@@ -8,13 +8,9 @@
 #include "video/classic/dis_flow.h"
 #include "video/filter/alignment_filter.h"
 #include "video/input/stereo_source.h"
+#include "video/pipeline/run_report.h"
 
 namespace bidacl::pipeline {
-
-// Receives each finished frame: its index, the left image (3, H, W) and the positive
-// disparity (1, H, W) at the processing resolution. Called from worker threads, for
-// different frames concurrently and not in order.
-using FrameSink = std::function<void(int index, const ref::HostTensor& left, const ref::HostTensor& disparity)>;
 
 // The weight-free methods: "sgbm" (OpenCV StereoSGBM per frame, invalid pixels 0) and
 // "sgbm+filter" (SGBM with its holes filled, DIS flows both ways, and the
@@ -36,16 +32,6 @@ struct ClassicOptions {
   // When set, receives each frame's confidence (1, H, W) in [0, 1) from the filter
   // (sgbm: the SGBM validity, whose left–right check is its confidence).
   std::function<void(int index, const ref::HostTensor& confidence)> confidence;
-};
-
-struct RunReport {
-  int frames = 0;
-  double wallMs = 0;
-  double busyMs = 0;  // summed over graph nodes
-  double overlap() const { return wallMs > 0 ? busyMs / wallMs : 0; }
-  std::map<std::string, ocl::KindStats> byKind;
-  size_t peakDeviceBytes = 0;
-  std::vector<ocl::NodeTiming> nodes;  // every node of every chunk, for traces
 };
 
 RunReport runClassic(ocl::Runtime& rt, input::StereoSource& source, const ClassicOptions& options, const FrameSink& sink);

@@ -1,0 +1,14 @@
+#pragma once
+#include <vector>
+
+#include "video/cli/args.h"
+#include "video/pipeline/network_settings.h"
+
+namespace bidacl::cli {
+
+// The options of the network methods, shared by run, stabilize and flow.
+std::vector<Option> networkOptions();
+// Reads them. Throws naming the option for values out of range or options that exclude each other.
+pipeline::NetworkSettings networkSettings(const Args& args);
+
+}  // namespace bidacl::cli

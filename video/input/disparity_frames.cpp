@@ -1,0 +1,36 @@
+#include "video/input/disparity_frames.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "video/classic/sgbm.h"
+#include "video/io/frame_list.h"
+#include "video/io/image.h"
+#include "video/io/pfm.h"
+
+namespace bidacl::input {
+
+DisparityFrames::DisparityFrames(const std::string& dir) : files_(io::listFrames(dir, {".pfm", ".png"})) {}
+
+ref::HostTensor DisparityFrames::read(int i, int height, int width) const {
+  const std::string& file = path(i);
+  std::string ext = file.substr(file.size() - 4);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  ref::HostTensor d = ext == ".pfm" ? io::readPfm(file) : io::readDisparityPng16(file);
+  if (d.shape != ocl::Shape{1, height, width})
+    throw std::runtime_error(file + ": a disparity map of " + ocl::shapeString(d.shape) + ", the left frames are (1, " +
+                             std::to_string(height) + ", " + std::to_string(width) + ")");
+  ref::HostTensor valid(d.shape);
+  for (size_t k = 0; k < d.data.size(); ++k) {
+    const float v = d.data[k];
+    if (!std::isfinite(v)) throw std::runtime_error(file + ": holds infinite or NaN disparities");
+    if (v < 0)
+      throw std::runtime_error(file + ": holds negative disparities (" + std::to_string(v) +
+                               "); bidacl stabilize takes positive ones");
+    valid.data[k] = v > 0 ? 1.f : 0.f;
+  }
+  return classic::fillInvalid(d, valid);
+}
+
+}  // namespace bidacl::input
