@@ -86,10 +86,11 @@ TEST_CASE("bidacl run writes every requested output, a summary and a trace") {
 TEST_CASE("a run that does not fit its memory budget retries with smaller chunks, or says why not") {
   Fixture f;
   const fs::path out = f.dir / "result";
-  // The filter holds about 56 bytes a pixel and frame (48×96: 0.26 MB): the 4 frames of
-  // one chunk do not fit 0.6 MB, the 2 of chunk 1 + look-ahead 1 do.
+  // The filter holds about 56 bytes a pixel and frame (48×96: 0.26 MB), and the next
+  // chunk's frames and flows are on the device while a chunk is filtered: the 4 frames
+  // in one chunk need about 1.1 MB, chunks of 1 with a look-ahead of 1 fit 0.8 MB.
   auto r = runBidacl("run --left " + f.left.string() + " --right " + f.right.string() + " --out " + out.string() +
-                         " --chunk 8 --lookahead 8 --max-memory 0.6 --quiet",
+                         " --chunk 8 --lookahead 8 --max-memory 0.8 --quiet",
                      f.dir);
   INFO(r.err);
   CHECK(r.exitCode == 0);
@@ -117,6 +118,8 @@ TEST_CASE("bidacl run refuses bad input with a message and leaves nothing behind
       {"--left " + f.left.string() + " --right " + (f.dir / "missing").string(), "missing: no such directory"},
       {"--left " + f.left.string() + " --right " + f.right.string() + " --method raft", "--method 'raft' is not available"},
       {"--left " + f.left.string() + " --right " + f.right.string() + " --depth", "need --focal and --baseline"},
+      {"--left " + f.left.string() + " --right " + f.right.string() + " --method sgbm --weights x.pth",
+       "sgbm is weight-free: --weights is for the network methods"},
       {"--left " + f.left.string() + " --right " + f.right.string() + " --frames 3:9", "outside the 4 frames"},
       {"--left " + f.left.string() + " --right " + f.right.string() + " --resize 0x5", "--resize: a size is HxW"},
       {"--sbs " + (f.dir / "none.mp4").string(), "none.mp4: no such file"},

@@ -133,7 +133,7 @@ pipeline::FrameLoader loader(bool withDisparity = false) {
 TEST_CASE("every frame comes once from the window that keeps it, under the stabilizer's and BiDAStereo's plans") {
   auto& rt = test::runtime();
   struct Case {
-    const char* what;
+    std::string what;
     net::WindowPlan plan;
     bool pairs;
   };
@@ -232,7 +232,10 @@ TEST_CASE("per-frame methods run in groups; a loaded disparity can stand in for 
 
 TEST_CASE("pair flows reach the pair sink in both directions") {
   auto& rt = test::runtime();
-  auto stages = opStages(rt, pipeline::frameGroups(4, 2));
+  const auto groups = pipeline::pairGroups(4, 2);  // [0, 2), [1, 3), [2, 4): every pair in one
+  REQUIRE(groups.windows.size() == 3);
+  CHECK(groups.windows[2].emit == std::vector<int>{2, 3});
+  auto stages = opStages(rt, groups);
   stages.frame = nullptr;
   stages.window = nullptr;
   stages.usesRight = false;
@@ -268,7 +271,7 @@ TEST_CASE("the network pipeline's failures name what failed") {
   }
   SUBCASE("a frame of another size") {
     const auto error = test::errorOf([&] { pipeline::runNetwork(rt, kH, kW + 1, loader(), opStages(rt, plan), o); });
-    CHECK(error.find("frame 0: the left image is (3, 6, 10), expected (3, 6, 11)") != std::string::npos);
+    CHECK(error.find("frame 0: the left image is (3,6,10), expected (3,6,11)") != std::string::npos);
   }
   SUBCASE("fewer than 2 frames") {
     const auto error =
@@ -315,7 +318,7 @@ TEST_CASE("the stabilize command's disparities: PFM or KITTI PNG, positive, hole
     CHECK(r.data[8] == doctest::Approx(2.25f));
     CHECK(r.data[23] == doctest::Approx(3.25f));
   }
-  CHECK(test::errorOf([&] { frames.read(0, 4, 7); }).find("frame9.png: a disparity map of (1, 4, 6), the left frames are (1, 4, 7)") !=
+  CHECK(test::errorOf([&] { frames.read(0, 4, 7); }).find("frame9.png: a disparity map of (1,4,6), the left frames are (1,4,7)") !=
         std::string::npos);
   d.data[3] = -1.f;
   io::writePfm(dir / "d/frame10.pfm", d);

@@ -71,34 +71,21 @@ int runNetworkMethod(const Args& args, const pipeline::NetworkMethod& method, oc
   if (settings.confidence) throw std::invalid_argument("--confidence is available for sgbm and sgbm+filter only");
   auto network = networkSettings(args);
   if (network.iters == 0) network.iters = method.defaultIters;
-  int window = network.window >= 0 ? network.window : method.defaultWindow;
+  const int window = network.window >= 0 ? network.window : method.defaultWindow;
   const auto built = method.build(rt, network);
   const auto load = built->loader(source);
   const int T = source.frameCount(), H = source.height(), W = source.width();
-  // As for the classic methods: out of device memory, the run starts over with half the
-  // window, down to the method's smallest.
-  while (true) {
+  retryWithSmallerWindows("run", rt, window, T, method.minimumWindow, [&](int w) {
     output::OutputSet outputs(settings, T, original.height, original.width);
     Progress progress(method.name, T, args.flag("quiet"));
     pipeline::NetworkRunOptions o;
     o.frames = resizingSink(outputs, source, original, progress);
-    try {
-      const auto report = pipeline::runNetwork(rt, H, W, load, built->stages(T, H, W, window), o);
-      progress.done();
-      outputs.finish();
-      reportRun(args, method.name, report);
-      return 0;
-    } catch (const std::exception& e) {
-      if (!pipeline::isOutOfMemory(e)) throw;
-      const int smaller = pipeline::smallerWindow(window, T, method.minimumWindow);
-      if (smaller == 0)
-        throw std::runtime_error(std::string(e.what()) + " (with a window of " + std::to_string(window) +
-                                 " frames; smaller windows do not help)");
-      std::fprintf(stderr, "bidacl run: the device ran out of memory; retrying with --window %d\n", smaller);
-      window = smaller;
-      rt.pool().trim();
-    }
-  }
+    const auto report = pipeline::runNetwork(rt, H, W, load, built->stages(T, H, W, w), o);
+    progress.done();
+    outputs.finish();
+    reportRun(args, method.name, report);
+  });
+  return 0;
 }
 
 int run(const std::vector<std::string>& argv) {

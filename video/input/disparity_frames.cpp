@@ -19,8 +19,8 @@ ref::HostTensor DisparityFrames::read(int i, int height, int width) const {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   ref::HostTensor d = ext == ".pfm" ? io::readPfm(file) : io::readDisparityPng16(file);
   if (d.shape != ocl::Shape{1, height, width})
-    throw std::runtime_error(file + ": a disparity map of " + ocl::shapeString(d.shape) + ", the left frames are (1, " +
-                             std::to_string(height) + ", " + std::to_string(width) + ")");
+    throw std::runtime_error(file + ": a disparity map of " + ocl::shapeString(d.shape) + ", the left frames are " +
+                             ocl::shapeString({1, height, width}));
   ref::HostTensor valid(d.shape);
   for (size_t k = 0; k < d.data.size(); ++k) {
     const float v = d.data[k];

@@ -228,6 +228,26 @@ net::WindowPlan frameGroups(int frames, int length) {
   return plan;
 }
 
+net::WindowPlan pairGroups(int frames, int length) {
+  if (frames < 2) throw std::invalid_argument("optical flow needs at least 2 frames, the input holds " + std::to_string(frames));
+  if (length < 2) throw std::invalid_argument("pair groups must hold at least 2 frames");
+  net::WindowPlan plan;
+  plan.frames = plan.extendedFrames = frames;
+  for (int start = 0; start + 1 < frames; start += length - 1) {
+    net::Window w;
+    w.start = start;
+    w.length = std::min(length, frames - start);
+    w.run = false;
+    const bool last = start + w.length == frames;
+    for (int l = 0; l < w.length - (last ? 0 : 1); ++l) {
+      w.emit.push_back(start + l);
+      w.local.push_back(l);
+    }
+    plan.windows.push_back(std::move(w));
+  }
+  return plan;
+}
+
 RunReport runNetwork(ocl::Runtime& rt, int height, int width, const FrameLoader& load, const NetworkStages& stages,
                      const NetworkRunOptions& options) {
   const int T = stages.plan.frames;
@@ -242,7 +262,7 @@ RunReport runNetwork(ocl::Runtime& rt, int height, int width, const FrameLoader&
   for (const auto& w : stages.plan.windows)
     for (int f : w.emit)
       if (!emitted.insert(f).second) throw std::logic_error("frame " + std::to_string(f) + " is in two windows' keep ranges");
-  if (static_cast<int>(emitted.size()) != T)
+  if (options.frames && static_cast<int>(emitted.size()) != T)
     throw std::logic_error("the window plan does not emit each of the " + std::to_string(T) + " frames");
   return Runner(rt, height, width, load, stages, options).run();
 }

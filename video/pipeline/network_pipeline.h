@@ -74,6 +74,10 @@ struct NetworkRunOptions {
 // per-frame method's frames are grouped so device memory is bounded by the group.
 net::WindowPlan frameGroups(int frames, int length);
 
+// Windows of `length` frames overlapping by one, so that every pair of consecutive
+// frames lies in one of them (the flow command's pair stage), each frame emitted once.
+net::WindowPlan pairGroups(int frames, int length);
+
 // Runs a method over frames [0, plan.frames). Window k's temporal stage runs in the
 // same graph as window k+1's reading, per-frame and per-pair work (a frame or pair two
 // windows share is computed once), with each frame's and pair's node on the next queue
