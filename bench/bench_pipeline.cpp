@@ -10,36 +10,11 @@
 #include "cl/host_memory.h"
 #include "cl/runtime.h"
 #include "video/pipeline/classic_pipeline.h"
-#include "video/synth/renderer.h"
-#include "video/synth/scene_generator.h"
+#include "video/synth/rendered_source.h"
 
 using namespace bidacl;
 
 namespace {
-
-// Frames rendered once up front, so the pipeline's timing excludes the renderer.
-class RenderedSource : public input::StereoSource {
- public:
-  RenderedSource(int h, int w, int frames) {
-    height_ = h;
-    width_ = w;
-    synth::SceneOptions o;
-    o.height = h;
-    o.width = w;
-    o.frames = frames;
-    const auto scene = synth::generateScene(o, 3);
-    for (int t = 0; t < frames; ++t) {
-      auto f = synth::renderFrame(scene, synth::Effects{}, t, frames);
-      frames_.push_back({std::move(f.left), std::move(f.right)});
-    }
-  }
-  int frameCount() const override { return static_cast<int>(frames_.size()); }
-  std::pair<ref::HostTensor, ref::HostTensor> read(int i) override { return frames_.at(i); }
-  std::string frameName(int i) const override { return std::to_string(i); }
-
- private:
-  std::vector<std::pair<ref::HostTensor, ref::HostTensor>> frames_;
-};
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -71,7 +46,7 @@ int main(int argc, char** argv) {
     const int h = std::stoi(size.substr(0, size.find('x'))), w = std::stoi(size.substr(size.find('x') + 1));
     for (const auto& length : lengths) {
       const int T = std::stoi(length);
-      RenderedSource source(h, w, T);
+      synth::RenderedSource source(h, w, T);
       struct Variant {
         const char* method;
         ocl::Runtime* rt;
