@@ -23,5 +23,6 @@ Command synthCommand();
 Command runCommand();
 Command demoCommand();
 Command evalCommand();
+Command flowCommand();
 
 }  // namespace bidacl::cli

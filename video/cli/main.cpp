@@ -7,8 +7,8 @@
 namespace bidacl::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {demoCommand(),    runCommand(),     evalCommand(),    synthCommand(),
-                                             inspectCommand(), devicesCommand(), selftestCommand()};
+  static const std::vector<Command> all = {demoCommand(),    runCommand(),     flowCommand(),  evalCommand(),
+                                             synthCommand(),   inspectCommand(), devicesCommand(), selftestCommand()};
   return all;
 }
 

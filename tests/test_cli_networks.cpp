@@ -1,0 +1,104 @@
+// The network commands as a user runs them, with the deterministic weights on a tiny
+// rendered video: their outputs, naming and refusals (non-zero exit, a message naming
+// the problem, nothing written).
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/support.h"
+#include "video/io/flo.h"
+#include "video/io/pfm.h"
+#include "video/synth/dataset_writer.h"
+
+namespace fs = std::filesystem;
+using namespace bidacl;
+
+namespace {
+
+fs::path binary() { return fs::canonical("/proc/self/exe").parent_path().parent_path() / "bidacl"; }
+
+struct Run {
+  int exitCode;
+  std::string out, err;
+};
+
+Run runTool(const std::string& args, const test::TempDir& dir) {
+  const std::string cmd = binary().string() + " " + args + " > " + (dir / "stdout.txt") + " 2> " + (dir / "stderr.txt");
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  return {WEXITSTATUS(status), slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
+}
+
+// 4 rendered frames of 64×128 with their ground-truth disparities.
+struct Video {
+  test::TempDir dir;
+  std::string left, right, disparity;
+  Video() {
+    synth::DatasetOptions d;
+    d.out = dir / "data";
+    d.scene.height = 64;
+    d.scene.width = 128;
+    d.scene.frames = 4;
+    synth::writeDataset(d);
+    left = dir / "data/seq0000/left";
+    right = dir / "data/seq0000/right";
+    disparity = dir / "data/seq0000/disparity";
+  }
+};
+
+}  // namespace
+
+TEST_CASE("bidacl flow writes both directions per pair, named after the frame each flow starts from") {
+  Video v;
+  const std::string out = v.dir / "flow";
+  const auto r = runTool("flow --method raft --iters 2 --left " + v.left + " --out " + out + " --deterministic-weights --quiet", v.dir);
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  for (int i = 0; i < 3; ++i) CHECK(io::readFlo(out + "/forward/00000" + std::to_string(i) + ".flo").shape == ocl::Shape{2, 64, 128});
+  for (int i = 1; i < 4; ++i) CHECK(fs::exists(out + "/backward/00000" + std::to_string(i) + ".flo"));
+  CHECK_FALSE(fs::exists(out + "/forward/000003.flo"));
+  CHECK_FALSE(fs::exists(out + "/backward/000000.flo"));
+  CHECK(r.out.find("\"raft\"") != std::string::npos);
+}
+
+TEST_CASE("bidacl run with a network method: outputs, and the refusals of bad input") {
+  Video v;
+  const std::string out = v.dir / "result";
+  auto r = runTool("run --method raftstereo --iters 2 --left " + v.left + " --right " + v.right + " --out " + out +
+                      " --deterministic-weights --quiet --trace " + (v.dir / "trace.json"),
+                  v.dir);
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  CHECK(io::readPfm(out + "/000003.pfm").shape == ocl::Shape{1, 64, 128});
+  CHECK(r.out.find("\"raftstereo\": {\"count\": 4") != std::string::npos);
+  CHECK(fs::exists(v.dir / "trace.json"));
+  fs::remove_all(out);
+  struct Case {
+    std::string args, message;
+  };
+  const std::string input = "--method raftstereo --left " + v.left + " --right " + v.right;
+  const std::vector<Case> cases = {
+      {input + " --weights " + (v.dir / "none.pth"), "none.pth"},
+      {input + " --weights " + v.left + "/000000.png", "000000.png"},
+      {input, "needs its checkpoint: give --weights FILE"},
+      {input + " --deterministic-weights --weights x.pth", "--weights x.pth and --deterministic-weights exclude each other"},
+      {input + " --deterministic-weights --iters 0", "--iters must be at least 1"},
+      {input + " --deterministic-weights --chunk 4", "--chunk is for sgbm+filter"},
+      {input + " --deterministic-weights --confidence", "--confidence is available for sgbm and sgbm+filter only"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.args);
+    r = runTool("run " + c.args + " --out " + out + " --quiet", v.dir);
+    CHECK(r.exitCode != 0);
+    CHECK(r.err.find(c.message) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
