@@ -56,6 +56,32 @@ struct Video {
 
 }  // namespace
 
+TEST_CASE("bidacl stabilize writes positive disparities named after its inputs, or refuses") {
+  Video v;
+  const std::string out = v.dir / "stabilized";
+  auto r = runTool("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out +
+                      " --deterministic-weights --window 3 --quiet --summary " + (v.dir / "summary.json"),
+                  v.dir);
+  INFO(r.err);
+  REQUIRE(r.exitCode == 0);
+  for (int i = 0; i < 4; ++i) {
+    const auto d = io::readPfm(out + "/00000" + std::to_string(i) + ".pfm");
+    CHECK(d.shape == ocl::Shape{1, 64, 128});
+  }
+  fs::remove_all(out);
+  fs::remove(v.disparity + "/000003.pfm");
+  r = runTool("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --deterministic-weights --quiet",
+             v.dir);
+  CHECK(r.exitCode != 0);
+  CHECK(r.err.find("holds 4 frames but " + v.disparity + " holds 3 disparity maps") != std::string::npos);
+  r = runTool("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --weights " + v.left +
+                 "/000000.png --quiet",
+             v.dir);
+  CHECK(r.exitCode != 0);
+  CHECK(r.err.find("000000.png") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+}
+
 TEST_CASE("bidacl flow writes both directions per pair, named after the frame each flow starts from") {
   Video v;
   const std::string out = v.dir / "flow";

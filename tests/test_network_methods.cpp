@@ -6,13 +6,17 @@
 #include <cmath>
 #include <mutex>
 
+#include "net/bidastabilizer/bida_stabilizer.h"
+#include "net/bidastereo/bida_stereo.h"
 #include "net/checkpoint/safetensors.h"
 #include "net/detweights.h"
 #include "net/model_registry.h"
 #include "net/raftstereo/raft_stereo.h"
 #include "tests/golden.h"
 #include "tests/support.h"
+#include "video/classic/sgbm.h"
 #include "video/pipeline/network_methods.h"
+#include "video/pipeline/stabilizer_stages.h"
 #include "video/synth/rendered_source.h"
 
 using namespace bidacl;
@@ -52,6 +56,27 @@ ref::HostTensor runMethod(const std::string& name, const pipeline::NetworkSettin
   return all;
 }
 
+// (T, C, H, W) of the source's left (or right) frames, on the device.
+ocl::Tensor video(input::StereoSource& source, bool left) {
+  auto& rt = test::runtime();
+  const int T = source.frameCount(), H = source.height(), W = source.width();
+  std::vector<float> data;
+  for (int t = 0; t < T; ++t) {
+    const auto pair = source.read(t);
+    const auto& img = left ? pair.first : pair.second;
+    data.insert(data.end(), img.data.begin(), img.data.end());
+  }
+  ocl::Tensor v(rt, {T, 3, H, W});
+  v.upload(rt.queue(0), data);
+  return v;
+}
+
+ref::HostTensor negated(const std::vector<float>& values, ocl::Shape shape) {
+  ref::HostTensor t(std::move(shape), values);
+  for (auto& v : t.data) v = -v;
+  return t;
+}
+
 template <class Net>
 std::unique_ptr<Net> deterministicNetwork() {
   detweights::DeterministicWeights w;
@@ -78,6 +103,91 @@ TEST_CASE("raftstereo: each frame's disparity is RaftStereo::forward's, negated"
     for (size_t i = 0; i < d.size(); ++i) reference.data[t * kH * kW + i] = -d[i];
   }
   test::checkParity("raftstereo pipeline", ours, reference);
+}
+
+TEST_CASE("raftstereo+stabilizer: the stabilizer's forward on RAFT-Stereo's frames") {
+  auto& rt = test::runtime();
+  const int T = 3, iters = 2;
+  synth::RenderedSource source(kH, kW, T);
+  const auto ours = runMethod("raftstereo+stabilizer", deterministic(iters), source, 50);
+  const auto stereo = deterministicNetwork<net::RaftStereo>();
+  const auto l = video(source, true), r = video(source, false);
+  ocl::Tensor disp(rt, {T, 1, kH, kW});
+  for (int t = 0; t < T; ++t) {
+    const auto x = stereo->forward(rt.queue(0), l.items(t, 1), r.items(t, 1), iters);
+    disp.items(t, 1).upload(rt.queue(0), x.download(rt.queue(0)));
+  }
+  const auto stabilizer = deterministicNetwork<net::BiDAStabilizer>();
+  const auto reference = stabilizer->forward(rt.queue(0), l, disp).download(rt.queue(0));
+  test::checkParity("raftstereo+stabilizer pipeline", ours, negated(reference, {T, 1, kH, kW}));
+}
+
+TEST_CASE("sgbm+stabilizer: BiDAStabilizer.forward_batch on SGBM's filled disparities, over several windows") {
+  auto& rt = test::runtime();
+  const int T = 5, K = 3;  // windows at 0, 1, 2, 3 (the last two frames pass through)
+  synth::RenderedSource source(kH, kW, T);
+  pipeline::RunReport report;
+  const auto ours = runMethod("sgbm+stabilizer", deterministic(0), source, K, &report);
+  CHECK(report.byKind.at("searaft").count == T - 1);  // each pair's flows once, though windows overlap
+  std::vector<float> disp;
+  for (int t = 0; t < T; ++t) {
+    const auto [l, r] = source.read(t);
+    const auto m = classic::sgbm(l, r);
+    const auto filled = classic::fillInvalid(m.disparity, m.valid);
+    for (float v : filled.data) disp.push_back(-v);
+  }
+  ocl::Tensor d(rt, {T, 1, kH, kW});
+  d.upload(rt.queue(0), disp);
+  const auto net = deterministicNetwork<net::BiDAStabilizer>();
+  const auto reference = net->forwardBatch(rt.queue(0), video(source, true), d, K).download(rt.queue(0));
+  test::checkParity("sgbm+stabilizer pipeline", ours, negated(reference, {T, 1, kH, kW}));
+}
+
+TEST_CASE("the stabilizer's stages over the release's windows reproduce golden/stabilizer_windows") {
+  const auto inputVideo = test::golden("stabilizer_windows", "input_video.npy");
+  const auto inputDisp = test::golden("stabilizer_windows", "input_disp.npy");
+  const auto output = test::golden("stabilizer_windows", "output.npy");
+  if (inputVideo.data.empty() || inputDisp.data.empty() || output.data.empty()) return;
+  auto& rt = test::runtime();
+  const int T = 9, H = 128, W = 256, K = 4;
+  const auto stabilizer = deterministicNetwork<net::BiDAStabilizer>();
+  pipeline::NetworkStages stages;
+  stages.usesRight = false;
+  stages.loadsDisparity = true;
+  stages.plan = net::stabilizerWindows(T, K);
+  pipeline::addStabilizer(stages, rt, *stabilizer, H, W);
+  const size_t plane = static_cast<size_t>(H) * W;
+  const pipeline::FrameLoader load = [&](int f) {
+    pipeline::LoadedFrame frame;
+    frame.left = ref::HostTensor({3, H, W}, std::vector<float>(inputVideo.data.begin() + 3 * plane * f,
+                                                               inputVideo.data.begin() + 3 * plane * (f + 1)));
+    frame.disparity = ref::HostTensor({1, H, W}, std::vector<float>(inputDisp.data.begin() + plane * f,
+                                                                    inputDisp.data.begin() + plane * (f + 1)));
+    return frame;
+  };
+  ref::HostTensor ours({T, 1, 1, H, W});
+  std::mutex mutex;
+  pipeline::NetworkRunOptions o;
+  o.frames = [&](int f, const ref::HostTensor&, const ref::HostTensor& d) {
+    std::lock_guard<std::mutex> lock(mutex);
+    // Emitted positive; the golden output is the network's negative.
+    for (size_t i = 0; i < plane; ++i) ours.data[plane * f + i] = -d.data[i];
+  };
+  pipeline::runNetwork(rt, H, W, load, stages, o);
+  test::checkParity("stabilizer_windows through the pipeline", ours, output);
+}
+
+TEST_CASE("bidastereo: BiDAStereo.forward_batch_test over windows with the appended last frame") {
+  auto& rt = test::runtime();
+  const int T = 5, K = 4, iters = 2;  // (T − K) mod K/2 = 1: the release appends frame 4 once more
+  synth::RenderedSource source(kH, kW, T);
+  pipeline::RunReport report;
+  const auto ours = runMethod("bidastereo", deterministic(iters), source, K, &report);
+  CHECK(report.byKind.at("bidastereo").count == 2);  // the third window would keep only the copy
+  const auto net = deterministicNetwork<net::BiDAStereo>();
+  const auto reference =
+      net->forwardBatchTest(rt.queue(0), video(source, true), video(source, false), iters, K).download(rt.queue(0));
+  test::checkParity("bidastereo pipeline", ours, ref::HostTensor({T, 1, kH, kW}, reference));
 }
 
 TEST_CASE("a checkpoint of another network is refused, naming the file and both networks") {

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "net/raft/raft.h"
+#include "net/searaft/sea_raft.h"
 #include "video/cli/args.h"
 #include "video/cli/commands.h"
 #include "video/cli/network_options.h"
@@ -20,9 +21,9 @@ namespace {
 
 std::vector<Option> options() {
   std::vector<Option> o = {
-      {"method", true, "raft", "raft (RAFT large)"},
+      {"method", true, "searaft", "searaft (SEA-RAFT-S, eval-mode batch norm) or raft (RAFT large)"},
       {"weights", true, "", "checkpoint of the flow network (.pth or .safetensors)"},
-      {"iters", true, "", "refinement iterations (default: 20 for raft)"},
+      {"iters", true, "", "refinement iterations (default: 4 for searaft, 20 for raft)"},
       {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems"},
       {"deterministic-weights", false, "", "use the deterministic test weights instead of a checkpoint"},
       {"left", true, "", "directory of frames (png/jpg…, natural order)"},
@@ -37,12 +38,17 @@ using Flow = std::function<ocl::Tensor(ocl::Queue&, const ocl::Tensor&, const oc
 // The flow network as a function of two (1,3,H,W) frames, kept alive by the returned holder.
 Flow flowNetwork(ocl::Runtime& rt, const std::string& method, const pipeline::WeightChoice& weights, int iters,
                  std::shared_ptr<const void>& holder) {
+  if (method == "searaft") {
+    std::shared_ptr<const net::SeaRaft> net = pipeline::loadNetwork<net::SeaRaft>(rt, weights, "searaft");
+    holder = net;
+    return [net, iters](ocl::Queue& q, const ocl::Tensor& a, const ocl::Tensor& b) { return net->forward(q, a, b, iters); };
+  }
   if (method == "raft") {
     std::shared_ptr<const net::Raft> net = pipeline::loadNetwork<net::Raft>(rt, weights, "raft");
     holder = net;
     return [net, iters](ocl::Queue& q, const ocl::Tensor& a, const ocl::Tensor& b) { return net->forward(q, a, b, iters); };
   }
-  throw std::invalid_argument("--method '" + method + "' is not a flow method (raft)");
+  throw std::invalid_argument("--method '" + method + "' is not a flow method (searaft, raft)");
 }
 
 int run(const std::vector<std::string>& argv) {
@@ -50,7 +56,7 @@ int run(const std::vector<std::string>& argv) {
   for (const char* required : {"left", "out"})
     if (!args.has(required)) throw std::invalid_argument(std::string("--") + required + " is required");
   const std::string method = args.get("method");
-  const int iters = args.has("iters") ? args.getInt("iters") : 20;
+  const int iters = args.has("iters") ? args.getInt("iters") : method == "raft" ? 20 : 4;
   if (iters < 1) throw std::invalid_argument("--iters must be at least 1, got " + args.get("iters"));
   const auto frames = io::listFrames(args.get("left"));
   const int T = static_cast<int>(frames.size());

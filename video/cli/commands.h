@@ -23,6 +23,7 @@ Command synthCommand();
 Command runCommand();
 Command demoCommand();
 Command evalCommand();
+Command stabilizeCommand();
 Command flowCommand();
 
 }  // namespace bidacl::cli

@@ -7,8 +7,9 @@
 namespace bidacl::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {demoCommand(),    runCommand(),     flowCommand(),  evalCommand(),
-                                             synthCommand(),   inspectCommand(), devicesCommand(), selftestCommand()};
+  static const std::vector<Command> all = {demoCommand(),    runCommand(),     stabilizeCommand(), flowCommand(),
+                                             evalCommand(),    synthCommand(),   inspectCommand(),   devicesCommand(),
+                                             selftestCommand()};
   return all;
 }
 

@@ -3,6 +3,8 @@
 #include <memory>
 #include <mutex>
 
+#include "video/classic/sgbm.h"
+
 namespace bidacl::pipeline {
 
 FrameLoader stereoFrames(input::StereoSource& source) {
@@ -11,6 +13,18 @@ FrameLoader stereoFrames(input::StereoSource& source) {
     std::lock_guard<std::mutex> lock(*mutex);
     auto [left, right] = source.read(f);
     return LoadedFrame{std::move(left), std::move(right), {}};
+  };
+}
+
+FrameLoader sgbmFrames(input::StereoSource& source) {
+  FrameLoader read = stereoFrames(source);
+  return [read](int f) {
+    LoadedFrame frame = read(f);
+    const auto m = classic::sgbm(frame.left, frame.right);
+    frame.disparity = classic::fillInvalid(m.disparity, m.valid);
+    for (auto& v : frame.disparity.data) v = -v;
+    frame.right = {};
+    return frame;
   };
 }
 

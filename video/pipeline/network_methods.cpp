@@ -2,47 +2,119 @@
 
 #include <stdexcept>
 
+#include "net/bidastabilizer/bida_stabilizer.h"
+#include "net/bidastereo/bida_stereo.h"
+#include "net/ops/copy.h"
 #include "net/raftstereo/raft_stereo.h"
 #include "video/pipeline/frame_loaders.h"
+#include "video/pipeline/stabilizer_stages.h"
 
 namespace bidacl::pipeline {
 namespace {
 
 using FrameStage = std::function<ocl::Tensor(ocl::Queue&, const FrameTensors&)>;
 
-// A per-frame stereo network, its frames grouped `window` to a graph.
+// A per-frame method (a stereo network, or SGBM in the loader when `frame` is unset),
+// optionally followed by BiDAStabilizer over the release's windows.
 class StereoMethodRun : public NetworkMethodRun {
  public:
-  StereoMethodRun(std::string kind, FrameStage frame, std::shared_ptr<const void> network)
-      : kind_(std::move(kind)), frame_(std::move(frame)), network_(std::move(network)) {}
-  FrameLoader loader(input::StereoSource& source) const override { return stereoFrames(source); }
-  NetworkStages stages(int frames, int, int, int window) const override {
+  StereoMethodRun(ocl::Runtime& rt, std::string kind, FrameStage frame, std::shared_ptr<const void> frameNetwork,
+                  std::unique_ptr<net::BiDAStabilizer> stabilizer)
+      : rt_(rt),
+        kind_(std::move(kind)),
+        frame_(std::move(frame)),
+        frameNetwork_(std::move(frameNetwork)),
+        stabilizer_(std::move(stabilizer)) {}
+  FrameLoader loader(input::StereoSource& source) const override {
+    return frame_ ? stereoFrames(source) : sgbmFrames(source);
+  }
+  NetworkStages stages(int frames, int height, int width, int window) const override {
     NetworkStages s;
     s.frameKind = kind_;
-    s.frame = frame_;
-    s.plan = frameGroups(frames, window);
+    if (frame_) {
+      s.frame = frame_;
+    } else {
+      s.usesRight = false;
+      s.loadsDisparity = true;
+    }
+    if (stabilizer_) {
+      addStabilizer(s, rt_, *stabilizer_, height, width);
+      s.plan = net::stabilizerWindows(frames, window);
+    } else {
+      s.plan = frameGroups(frames, window);
+    }
     return s;
   }
 
  private:
+  ocl::Runtime& rt_;
   std::string kind_;
   FrameStage frame_;
-  std::shared_ptr<const void> network_;  // what frame_ runs
+  std::shared_ptr<const void> frameNetwork_;  // what frame_ runs
+  std::unique_ptr<net::BiDAStabilizer> stabilizer_;
 };
 
-std::unique_ptr<NetworkMethodRun> raftStereo(ocl::Runtime& rt, const NetworkSettings& s) {
+std::unique_ptr<net::BiDAStabilizer> stabilizer(ocl::Runtime& rt, const NetworkSettings& s) {
+  return loadNetwork<net::BiDAStabilizer>(rt, s.stabilizerWeights, "bidastabilizer");
+}
+
+std::unique_ptr<NetworkMethodRun> raftStereo(ocl::Runtime& rt, const NetworkSettings& s, bool stabilized) {
   std::shared_ptr<const net::RaftStereo> net = loadNetwork<net::RaftStereo>(rt, s.weights, "raftstereo");
   const int iters = s.iters;
   FrameStage frame = [net, iters](ocl::Queue& q, const FrameTensors& f) { return net->forward(q, f.left, f.right, iters); };
-  return std::make_unique<StereoMethodRun>("raftstereo", frame, net);
+  return std::make_unique<StereoMethodRun>(rt, "raftstereo", frame, net, stabilized ? stabilizer(rt, s) : nullptr);
 }
+
+std::unique_ptr<NetworkMethodRun> sgbmStabilizer(ocl::Runtime& rt, const NetworkSettings& s) {
+  if (!s.weights.file.empty())
+    throw std::invalid_argument("sgbm+stabilizer takes --stabilizer-weights only (SGBM is weight-free), got --weights " +
+                                s.weights.file);
+  return std::make_unique<StereoMethodRun>(rt, "sgbm", nullptr, nullptr, stabilizer(rt, s));
+}
+
+// BiDAStereo over the release's forward_batch_test windows; window 0 is one window of the
+// whole sequence.
+class BiDAStereoRun : public NetworkMethodRun {
+ public:
+  BiDAStereoRun(ocl::Runtime& rt, const NetworkSettings& s)
+      : rt_(rt), net_(loadNetwork<net::BiDAStereo>(rt, s.weights, "bidastereo")), iters_(s.iters) {}
+  FrameLoader loader(input::StereoSource& source) const override { return stereoFrames(source); }
+  NetworkStages stages(int frames, int height, int width, int window) const override {
+    NetworkStages s;
+    s.windowKind = "bidastereo";
+    s.plan = net::bidastereoWindows(frames, window == 0 ? std::max(frames, 2) : window);
+    s.window = [this, height, width](ocl::Queue& q, const WindowTensors& w) {
+      const int L = static_cast<int>(w.frames.size());
+      ocl::Tensor left(rt_, {L, 3, height, width}), right(rt_, {L, 3, height, width});
+      for (int l = 0; l < L; ++l) {
+        ops::copyItems(q, w.frames[l].left, left.items(l, 1));
+        ops::copyItems(q, w.frames[l].right, right.items(l, 1));
+      }
+      return net_->forward(q, left, right, iters_);
+    };
+    return s;
+  }
+
+ private:
+  ocl::Runtime& rt_;
+  std::unique_ptr<net::BiDAStereo> net_;
+  int iters_;
+};
 
 }  // namespace
 
 const std::vector<NetworkMethod>& networkMethods() {
   // Per-frame methods hold 4 frames per graph: frames in flight on the queues.
   static const std::vector<NetworkMethod> all = {
-      {"raftstereo", "RAFT-Stereo per frame", 32, 4, 1, raftStereo},
+      {"raftstereo", "RAFT-Stereo per frame", 32, 4, 1,
+       [](ocl::Runtime& rt, const NetworkSettings& s) { return raftStereo(rt, s, false); }},
+      {"raftstereo+stabilizer", "RAFT-Stereo per frame, then BiDAStabilizer", 32, 50, 3,
+       [](ocl::Runtime& rt, const NetworkSettings& s) { return raftStereo(rt, s, true); }},
+      {"sgbm+stabilizer", "SGBM per frame, its invalid pixels filled along rows with the farther valid neighbour, then BiDAStabilizer", 0, 50, 3, sgbmStabilizer},
+      {"bidastereo", "BiDAStereo over windows of frames", 20, 20, 2,
+       [](ocl::Runtime& rt, const NetworkSettings& s) -> std::unique_ptr<NetworkMethodRun> {
+         return std::make_unique<BiDAStereoRun>(rt, s);
+       }},
   };
   return all;
 }

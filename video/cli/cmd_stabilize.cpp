@@ -1,0 +1,97 @@
+#include <mutex>
+
+#include "net/bidastabilizer/bida_stabilizer.h"
+#include "video/cli/args.h"
+#include "video/cli/commands.h"
+#include "video/cli/network_options.h"
+#include "video/cli/progress.h"
+#include "video/cli/run_options.h"
+#include "video/input/disparity_frames.h"
+#include "video/io/frame_list.h"
+#include "video/io/image.h"
+#include "video/pipeline/stabilizer_stages.h"
+
+namespace bidacl::cli {
+namespace {
+
+std::vector<Option> options() {
+  std::vector<Option> o = {
+      {"left", true, "", "directory of left frames (png/jpg…, natural order)"},
+      {"disparity", true, "", "directory of per-frame POSITIVE disparities, one per left frame in the same order: "
+                              "PFM (float pixels) or 16-bit KITTI PNG (disparity·256, 0 = invalid; holes are filled)"},
+      {"weights", true, "", "BiDAStabilizer checkpoint (.pth or .safetensors)"},
+      {"window", true, "50", "frames per window (the release's forward_batch kernel_size)"},
+      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems"},
+      {"deterministic-weights", false, "", "use the deterministic test weights instead of a checkpoint"},
+      {"out", true, "", "output directory (appears only when the run completes): <disparity stem>.pfm, positive"},
+  };
+  for (const auto& r : runtimeOptions()) o.push_back(r);
+  return o;
+}
+
+int run(const std::vector<std::string>& argv) {
+  Args args("stabilize", options(), argv);
+  for (const char* required : {"left", "disparity", "out"})
+    if (!args.has(required)) throw std::invalid_argument(std::string("--") + required + " is required");
+  const auto left = io::listFrames(args.get("left"));
+  const input::DisparityFrames disparities(args.get("disparity"));
+  const int T = static_cast<int>(left.size());
+  if (disparities.frameCount() != T)
+    throw std::runtime_error(args.get("left") + " holds " + std::to_string(T) + " frames but " + args.get("disparity") +
+                             " holds " + std::to_string(disparities.frameCount()) + " disparity maps");
+  const auto first = io::readRgb(left[0]);
+  const int H = static_cast<int>(first.shape[1]), W = static_cast<int>(first.shape[2]);
+  const int window = args.getInt("window");
+  if (window < 3) throw std::invalid_argument("--window must hold at least 3 frames, got " + args.get("window"));
+  ocl::Runtime rt(args.get("device"));
+  if (args.has("max-memory")) rt.pool().setLimit(static_cast<size_t>(args.getDouble("max-memory") * 1e6));
+  const auto stabilizer = pipeline::loadNetwork<net::BiDAStabilizer>(
+      rt, {args.get("weights"), args.flag("deterministic-weights"), !args.flag("non-strict"), "--weights"},
+      "bidastabilizer");
+  const pipeline::FrameLoader load = [&](int f) {
+    pipeline::LoadedFrame frame;
+    frame.left = io::readRgb(left[f]);
+    if (frame.left.shape != ocl::Shape{3, H, W})
+      throw std::runtime_error(left[f] + ": size " + std::to_string(frame.left.shape[2]) + "x" +
+                               std::to_string(frame.left.shape[1]) + " differs from the first frame's " +
+                               std::to_string(W) + "x" + std::to_string(H));
+    frame.disparity = disparities.read(f, H, W);
+    for (auto& v : frame.disparity.data) v = -v;
+    return frame;
+  };
+  output::OutputOptions outputs;
+  outputs.dir = args.get("out");
+  retryWithSmallerWindows("stabilize", rt, window, T, 3, [&](int w) {
+    output::OutputSet out(outputs, T, H, W);
+    Progress progress("stabilize", T, args.flag("quiet"));
+    pipeline::NetworkStages stages;
+    stages.usesRight = false;
+    stages.loadsDisparity = true;
+    stages.plan = net::stabilizerWindows(T, w);
+    pipeline::addStabilizer(stages, rt, *stabilizer, H, W);
+    pipeline::NetworkRunOptions o;
+    o.frames = [&](int f, const ref::HostTensor& l, const ref::HostTensor& d) {
+      out.write(f, io::stem(disparities.path(f)), l, d);
+      progress.advance();
+    };
+    const auto report = pipeline::runNetwork(rt, H, W, load, stages, o);
+    progress.done();
+    out.finish();
+    reportRun(args, "stabilize", report);
+  });
+  return 0;
+}
+
+}  // namespace
+
+Command stabilizeCommand() {
+  return {"stabilize", "BiDAStabilizer on disparities from your own stereo method",
+          helpText("stabilize",
+                   "Runs BiDAStabilizer alone (SEA-RAFT flows of the left frames, then the temporal\n"
+                   "part over the release's windows) on per-frame disparities you bring, and writes\n"
+                   "the stabilized positive disparities as <disparity stem>.pfm.",
+                   options()),
+          run};
+}
+
+}  // namespace bidacl::cli
