@@ -20,9 +20,7 @@ std::string methodList() {
 
 std::vector<Option> options() {
   std::vector<Option> o = {
-      {"method", true, "sgbm+filter", "sgbm (OpenCV StereoSGBM per frame), sgbm+filter (with the bidirectional alignment filter)" +
-                                          std::string(pipeline::networkMethods().empty() ? "" : ", or a network method") +
-                                          ": " + methodList()},
+      {"method", true, "sgbm+filter", "one of: " + methodList() + " (listed below)"},
       {"chunk", true, "20", "frames per chunk of the filter (device memory is bounded by chunk + look-ahead)"},
       {"lookahead", true, "10", "frames past a chunk where its backward pass starts"},
       {"causal", false, "", "live mode: emit each frame once --lookahead later frames are in"},
@@ -103,13 +101,28 @@ int run(const std::vector<std::string>& argv) {
   return runClassic(args, method, rt, *source, original, settings);
 }
 
+// The methods with their summaries and defaults, for --help.
+std::string methodHelp() {
+  std::string text = "\nmethods:\n  sgbm                    OpenCV StereoSGBM per frame (weight-free)\n"
+                     "  sgbm+filter             SGBM with the bidirectional alignment filter (weight-free, the default)\n";
+  for (const auto& m : pipeline::networkMethods()) {
+    std::string name = std::string("  ") + m.name;
+    name.resize(26, ' ');
+    text += name + m.summary + " (window " + std::to_string(m.defaultWindow) +
+            (m.defaultIters ? ", " + std::to_string(m.defaultIters) + " iterations" : std::string()) + ")\n";
+  }
+  return text;
+}
+
 }  // namespace
 
 Command runCommand() {
   return {"run", "disparity video from a stereo video", helpText("run",
           "Computes a temporally consistent disparity video from a rectified stereo video and\n"
           "writes one disparity map per input frame (named after the frame), plus depth,\n"
-          "previews, slices and point clouds on request. Methods: " + methodList() + ".",
+          "previews, slices and point clouds on request.\n" + methodHelp() +
+          "Network methods take --weights / --stabilizer-weights or --deterministic-weights;\n"
+          "long videos run in the release's windows, each frame emitted once (README).",
           options()), run};
 }
 
