@@ -271,7 +271,8 @@ TEST_CASE("the network pipeline's failures name what failed") {
   }
   SUBCASE("a frame of another size") {
     const auto error = test::errorOf([&] { pipeline::runNetwork(rt, kH, kW + 1, loader(), opStages(rt, plan), o); });
-    CHECK(error.find("frame 0: the left image is (3,6,10), expected (3,6,11)") != std::string::npos);
+    // Two workers read frames 0 and 1 at once: either may fail first.
+    CHECK(error.find(": the left image is (3,6,10), expected (3,6,11)") != std::string::npos);
   }
   SUBCASE("fewer than 2 frames") {
     const auto error =
