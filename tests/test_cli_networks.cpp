@@ -69,16 +69,16 @@ TEST_CASE("bidacl stabilize writes positive disparities named after its inputs, 
     CHECK(d.shape == ocl::Shape{1, 64, 128});
   }
   fs::remove_all(out);
-  fs::remove(v.disparity + "/000003.pfm");
-  r = runTool("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --deterministic-weights --quiet",
-             v.dir);
-  CHECK(r.exitCode != 0);
-  CHECK(r.err.find("holds 4 frames but " + v.disparity + " holds 3 disparity maps") != std::string::npos);
   r = runTool("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --weights " + v.left +
                  "/000000.png --quiet",
              v.dir);
   CHECK(r.exitCode != 0);
   CHECK(r.err.find("000000.png") != std::string::npos);
+  fs::remove(v.disparity + "/000003.pfm");
+  r = runTool("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --deterministic-weights --quiet",
+             v.dir);
+  CHECK(r.exitCode != 0);
+  CHECK(r.err.find("holds 4 frames but " + v.disparity + " holds 3 disparity maps") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
 
