@@ -82,6 +82,7 @@ class BiDAStereoRun : public NetworkMethodRun {
   NetworkStages stages(int frames, int height, int width, int window) const override {
     NetworkStages s;
     s.windowKind = "bidastereo";
+    s.emitAbsolute = true;
     s.plan = net::bidastereoWindows(frames, window == 0 ? std::max(frames, 2) : window);
     s.window = [this, height, width](ocl::Queue& q, const WindowTensors& w) {
       const int L = static_cast<int>(w.frames.size());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -25,10 +26,10 @@ void requireShape(const ref::HostTensor& t, const ocl::Shape& shape, const char*
                                 ", expected " + ocl::shapeString(shape));
 }
 
-// Negative disparity on the device → positive (1, H, W) on the host.
-ref::HostTensor positive(ocl::Runtime& rt, const ocl::Tensor& negative, int h, int w) {
+// Negative disparity on the device → positive (1, H, W) on the host (|d| when asked).
+ref::HostTensor positive(ocl::Runtime& rt, const ocl::Tensor& negative, int h, int w, bool absolute) {
   ref::HostTensor d({1, h, w}, negative.download(rt.transfer()));
-  for (auto& v : d.data) v = -v;
+  for (auto& v : d.data) v = absolute ? std::abs(v) : -v;
   return d;
 }
 
@@ -181,7 +182,7 @@ class Runner {
       for (size_t i = 0; i < win.emit.size(); ++i) {
         const int f = win.emit[i], l = win.local[i];
         g.addHost("write " + std::to_string(f), "write", {node}, [this, out, f, l] {
-          const auto d = positive(rt_, out->items(l, 1), h_, w_);
+          const auto d = positive(rt_, out->items(l, 1), h_, w_, stages_.emitAbsolute);
           options_.frames(f, *cache_.takeLeft(f), d);
         });
       }
@@ -191,7 +192,7 @@ class Runner {
     for (int f : win.emit) {
       auto slot = cache_.frames.at(f);
       g.addHost("write " + std::to_string(f), "write", {}, [this, slot, f] {
-        const auto d = positive(rt_, slot->disparity, h_, w_);
+        const auto d = positive(rt_, slot->disparity, h_, w_, stages_.emitAbsolute);
         options_.frames(f, *cache_.takeLeft(f), d);
       });
     }

@@ -42,6 +42,9 @@ struct WindowTensors {
 struct NetworkStages {
   // The node kinds the summary and the trace report ("raftstereo", "searaft", …).
   std::string frameKind = "stereo", pairKind = "flow", windowKind = "temporal";
+  // Emit |d| instead of −d: BiDAStereo's forward_batch_test returns the absolute value of
+  // its signed output, where the other methods' disparity is the negated x-flow.
+  bool emitAbsolute = false;
   // Which images the loader provides and the stages read.
   bool usesRight = true;
   bool loadsDisparity = false;
