@@ -1,0 +1,57 @@
+#include "video/cli/network_options.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "video/pipeline/network_methods.h"
+
+namespace bidacl::cli {
+
+std::vector<Option> networkOptions() {
+  return {
+      {"weights", true, "", "checkpoint of the method's network (.pth or .safetensors): RAFT-Stereo, IGEV-Stereo, BiDAStereo, SEA-RAFT or RAFT"},
+      {"stabilizer-weights", true, "", "BiDAStabilizer checkpoint of the +stabilizer methods"},
+      {"iters", true, "", "refinement iterations (default: 32 for raftstereo and igevstereo, 20 for bidastereo and raft, 4 for searaft)"},
+      {"window", true, "", "frames per window (default: 50 for the stabilizer, 20 for bidastereo, where 0 = the whole sequence)"},
+      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems"},
+      {"deterministic-weights", false, "", "use the deterministic test weights (../shared/golden/WEIGHTS.md) instead of checkpoints"},
+  };
+}
+
+pipeline::NetworkSettings networkSettings(const Args& args) {
+  pipeline::NetworkSettings s;
+  const bool deterministic = args.flag("deterministic-weights"), strict = !args.flag("non-strict");
+  s.weights = {args.get("weights"), deterministic, strict, "--weights"};
+  s.stabilizerWeights = {args.get("stabilizer-weights"), deterministic, strict, "--stabilizer-weights"};
+  if (args.has("iters")) {
+    s.iters = args.getInt("iters");
+    if (s.iters < 1) throw std::invalid_argument("--iters must be at least 1, got " + args.get("iters"));
+  }
+  if (args.has("window")) {
+    s.window = args.getInt("window");
+    if (s.window < 0) throw std::invalid_argument("--window must be 0 or more, got " + args.get("window"));
+  }
+  return s;
+}
+
+void retryWithSmallerWindows(const std::string& command, ocl::Runtime& rt, int window, int frames, int minimum,
+                             const std::function<void(int window)>& attempt) {
+  while (true) {
+    try {
+      attempt(window);
+      return;
+    } catch (const std::exception& e) {
+      if (!pipeline::isOutOfMemory(e)) throw;
+      const int smaller = pipeline::smallerWindow(window, frames, minimum);
+      if (smaller == 0)
+        throw std::runtime_error(std::string(e.what()) + " (with a window of " +
+                                 std::to_string(window == 0 ? frames : std::min(window, frames)) +
+                                 " frames; smaller windows do not help)");
+      std::fprintf(stderr, "bidacl %s: the device ran out of memory; retrying with --window %d\n", command.c_str(), smaller);
+      window = smaller;
+      rt.pool().trim();
+    }
+  }
+}
+
+}  // namespace bidacl::cli
