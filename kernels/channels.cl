@@ -63,3 +63,20 @@ __kernel void softmax_channels(CTENSOR(x), int x_ns, TENSOR(out), int out_ns, in
   const float16 inv = 1.0f / s;
   for (int c = 0; c < channels; ++c) store_run(exp(load_run(xp + c * plane, count) - m) * inv, op + c * plane, count);
 }
+
+// IGEV's initial disparity: softmax over the D channels (candidates d = 0 … D−1) of each
+// pixel, then Σ_d d · p_d (disparity_regression). out (N, 1, H, W).
+__kernel void disparity_regression(CTENSOR(x), int x_ns, TENSOR(out), int out_ns, int channels, int plane) {
+  const int p0 = get_global_id(0) * 16, n = get_global_id(1);
+  if (p0 >= plane) return;
+  const int count = min(16, plane - p0);
+  __global const float* xp = PTR(x) + n * x_ns + p0;
+  float16 m = load_run(xp, count);
+  for (int c = 1; c < channels; ++c) m = fmax(m, load_run(xp + c * plane, count));
+  float16 s = 0.0f;
+  for (int c = 0; c < channels; ++c) s += exp(load_run(xp + c * plane, count) - m);
+  const float16 inv = 1.0f / s;
+  float16 d = 0.0f;
+  for (int c = 0; c < channels; ++c) d += (exp(load_run(xp + c * plane, count) - m) * inv) * (float)c;
+  store_run(d, PTR(out) + n * out_ns + p0, count);
+}

@@ -7,6 +7,7 @@
 inline float gelu_erf(float x) { return 0.5f * x * (1.0f + erf(x * 0.70710678118654752f)); }
 inline float sigmoid_f(float x) { return 1.0f / (1.0f + exp(-x)); }
 inline float leaky01(float x) { return x > 0.0f ? x : 0.1f * x; }
+inline float leaky001(float x) { return x > 0.0f ? x : 0.01f * x; }
 
 // Epilogue codes shared by the host (net/ops/activation.h) and every kernel that fuses
 // one. The activation is a build option (-DACT=n), not an argument: a runtime switch
@@ -18,6 +19,7 @@ inline float leaky01(float x) { return x > 0.0f ? x : 0.1f * x; }
 #define ACT_SIGMOID 4
 #define ACT_TANH 5
 #define ACT_RELU6 6
+#define ACT_LEAKY001 7
 
 #ifndef ACT
 #define ACT ACT_NONE
@@ -30,6 +32,7 @@ inline float activate(float x) {
     case ACT_SIGMOID: return sigmoid_f(x);
     case ACT_TANH: return tanh(x);
     case ACT_RELU6: return fmin(fmax(x, 0.0f), 6.0f);
+    case ACT_LEAKY001: return leaky001(x);
     default: return x;
   }
 }

@@ -6,8 +6,8 @@
 //
 // Geometry (set by the host, which folds 2-D and 3-D convs onto it): input image
 // (n, t) of an N,C,T,H,W tensor starts at n·in_ns + t·in_ts, channel c adds c·in_cs,
-// rows are W apart. KT > 1 convolves over t as well (3×3×3); the host maps other
-// 3-D kernels onto 2-D ones over suitable images.
+// rows are W apart. KT > 1 convolves over t as well (3×3×3, frame stride ST); the host
+// maps other 3-D kernels onto 2-D ones over suitable images.
 //
 // Weights are packed by the host as [O/OB][C][KT][KH][KW][OB] (zero-padded in O), the
 // bias as [O/OB·OB]. DEPTHWISE: output channel o reads input channel o only (OB = 1).
@@ -33,6 +33,9 @@
 #endif
 #ifndef KW
 #define KW 3
+#endif
+#ifndef ST
+#define ST 1
 #endif
 #ifndef SH
 #define SH 1
@@ -115,6 +118,7 @@ __attribute__((always_inline)) inline vec activate_vec(vec x) {
     case ACT_SIGMOID: return 1.0f / (1.0f + exp(-x));
     case ACT_TANH: return tanh(x);
     case ACT_RELU6: return fmin(fmax(x, (vec)(0.0f)), (vec)(6.0f));
+    case ACT_LEAKY001: return select(0.01f * x, x, x > (vec)(0.0f));
     default: return x;
   }
 }
@@ -174,7 +178,7 @@ __attribute__((always_inline)) inline void accumulate(vec acc[RB][OB], const __g
   for (int c = 0; c < cin; ++c) {
 #pragma unroll
     for (int kt = 0; kt < KT; ++kt) {
-      const int ti = t + kt - pt;
+      const int ti = t * ST + kt - pt;
       if (edge != INTERIOR && (ti < 0 || ti >= T)) continue;
       const __global float* xt = xn + c * in_cs + ti * in_ts;
       const __global float* wk = wp + (c * KT + kt) * (KH * KW * OB);
@@ -239,7 +243,7 @@ __kernel void conv_direct(CTENSOR(x), int in_ns, int in_cs, int in_ts, int C, in
   const __global float* wp = PTR(w) + ob * (CIN * KT * KH * KW * OB);
   const int xi0 = x0 * SW - pw, yi0 = y0 * SH - ph;
   const bool columnsIn = xi0 >= 0 && xi0 + SEG <= W;
-  const bool rowsIn = yi0 >= 0 && yi0 + ROWS_IN <= H && t - pt >= 0 && t - pt + KT <= T;
+  const bool rowsIn = yi0 >= 0 && yi0 + ROWS_IN <= H && t * ST - pt >= 0 && t * ST - pt + KT <= T;
   if (columnsIn && rowsIn)
     accumulate(acc, xn, wp, CIN, in_cs, in_ts, t, T, pt, xi0, yi0, H, W, INTERIOR);
   else if (columnsIn)

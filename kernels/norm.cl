@@ -16,13 +16,16 @@
 // when the spread is small.
 #define NORM_WG 256
 
-// The fused epilogue: these kernels offer none or ReLU (what the encoders use).
+// The fused epilogue: these kernels offer none, ReLU (RAFT's encoders) or LeakyReLU 0.01
+// (IGEV's BasicConv_IN).
 #if ACT == ACT_RELU
 #define NORM_ACT(v) fmax((v), 0.0f)
+#elif ACT == ACT_LEAKY001
+#define NORM_ACT(v) fmax((v), 0.01f * (v))  // = LeakyReLU for a slope below 1
 #elif ACT == ACT_NONE
 #define NORM_ACT(v) (v)
 #else
-#error "the norm kernels fuse no activation but ReLU"
+#error "the norm kernels fuse no activation but ReLU and LeakyReLU 0.01"
 #endif
 
 inline float hsum16(float16 v) {

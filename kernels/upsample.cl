@@ -52,3 +52,40 @@ __kernel void convex_upsample(CTENSOR(flow), int flow_ns, CTENSOR(mask), int mas
     if (c0 + c < F) o[c * oplane] = acc;
   }
 }
+
+// IGEV's context_upsample: output pixel (Y, X) = Σ_k softmax_k(logits(Y, X)) · scale ·
+// disp at the k-th 3×3 neighbour of (⌊Y/r⌋, ⌊X/r⌋) (zero outside), k = (dy+1)·3 + (dx+1):
+// the weights live at full resolution, one 9-vector per output pixel. disp (N,1,H,W),
+// logits (N,9,rH,rW), out (N,1,rH,rW). Grid: (rW, rH, N).
+__kernel void context_upsample(CTENSOR(disp), int disp_ns, CTENSOR(logits), int logits_ns, TENSOR(out), int out_ns,
+                               int H, int W, int rate, float scale) {
+  const int X = get_global_id(0), Y = get_global_id(1), n = get_global_id(2);
+  const int Wo = W * rate, oplane = H * W * rate * rate;
+  if (X >= Wo) return;
+  const int x = X / rate, y = Y / rate;
+  __global const float* m = PTR(logits) + n * logits_ns + Y * Wo + X;
+  float p[9];
+  float top = m[0];
+#pragma unroll
+  for (int k = 0; k < 9; ++k) {
+    p[k] = m[k * oplane];
+    top = fmax(top, p[k]);
+  }
+  float sum = 0.0f;
+#pragma unroll
+  for (int k = 0; k < 9; ++k) {
+    p[k] = exp(p[k] - top);
+    sum += p[k];
+  }
+  const float inv = 1.0f / sum;
+  __global const float* d = PTR(disp) + n * disp_ns;
+  float acc = 0.0f;
+#pragma unroll
+  for (int k = 0; k < 9; ++k) {
+    const int yy = y + k / 3 - 1, xx = x + k % 3 - 1;
+    const bool inside = yy >= 0 && yy < H && xx >= 0 && xx < W;
+    const float v = d[inside ? yy * W + xx : 0];
+    acc += (inside ? scale * v : 0.0f) * (p[k] * inv);
+  }
+  PTR(out)[n * out_ns + Y * Wo + X] = acc;
+}

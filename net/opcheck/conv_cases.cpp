@@ -8,6 +8,7 @@
 #include "net/opcheck/harness.h"
 #include "net/ops/conv.h"
 #include "net/ops/conv_batchnorm.h"
+#include "net/ops/conv_transpose.h"
 #include "net/reference/conv.h"
 
 namespace bidacl::opcheck {
@@ -19,7 +20,7 @@ struct Spec {
   ocl::Shape x;  // NCHW, or N,C,T,H,W for Conv3d
   ocl::Shape w;  // (O, C/groups, kh, kw) or (O, C, kt, kh, kw)
   Act act = Act::None;
-  int stride = 1;  // 2-D only
+  int stride = 1;  // every spatial (and, 3-D, frame) dimension
   int groups = 1;
   bool residual = false;
   bool views = false;  // input, output and residual as channel views of wider tensors
@@ -81,13 +82,13 @@ CaseResult runCase(const Spec& s, ocl::Runtime& rt, std::mt19937& rng) {
     const size_t d = s.w.size() - 3 + i;
     if (d >= 2) pad[i] = static_cast<int>(s.w[d] / 2);
   }
-  if (!is3d) stride = {1, s.stride, s.stride};
+  stride = {is3d ? s.stride : 1, s.stride, s.stride};
 
   std::optional<ops::Conv2d> c2;
   std::optional<ops::Conv3d> c3;
   ocl::Shape outShape;
   if (is3d) {
-    ops::Conv3dOptions o;
+    ops::Conv3dOptions o = ops::Conv3dOptions{}.stride(s.stride);
     o.plan = s.plan;
     c3.emplace(rt, w, b, o);
     outShape = c3->outputShape(s.x);
@@ -148,6 +149,32 @@ CaseResult foldCase(ocl::Runtime& rt, std::mt19937& rng) {
 }
 }  // namespace
 
+// ConvTranspose2x (kernel 4, stride 2, padding 1): x (N,C,…), O output channels; views put
+// the input in channels [1, 1+C) and the output in [2, 2+O) of wider tensors.
+struct TransposeSpec {
+  ocl::Shape x;
+  int64_t outChannels;
+  Act act;
+  bool bias, views;
+};
+
+CaseResult transposeCase(const TransposeSpec& s, ocl::Runtime& rt, std::mt19937& rng) {
+  ocl::Shape ws = {s.x[1], s.outChannels};
+  for (size_t i = 2; i < s.x.size(); ++i) ws.push_back(4);
+  const float bound = 1.f / std::sqrt(static_cast<float>(ocl::shapeCount(ws) / ws[1]));
+  const HostTensor w = randomHost(rng, ws, -bound, bound);
+  const HostTensor b = s.bias ? randomHost(rng, {s.outChannels}, -0.5f, 0.5f) : HostTensor();
+  ops::ConvTranspose2x layer(rt, w, b);
+  const ocl::Shape os = layer.outputShape(s.x);
+  const int64_t xc0 = s.views ? 1 : 0, oc0 = s.views ? 2 : 0;
+  const HostTensor xWide = randomHost(rng, widened(s.x, s.views ? 2 : 0));
+  HostTensor expect = randomHost(rng, widened(os, s.views ? 3 : 0), 5, 6);
+  ocl::Tensor dx = toDevice(rt, xWide), dOut = toDevice(rt, expect);
+  layer.forward(rt.queue(0), dx.channels(xc0, s.x[1]), dOut.channels(oc0, s.outChannels), s.act);
+  placeChannels(expect, ref::convTranspose(sliceChannels(xWide, xc0, s.x[1]), w, b, 2, 1, s.act), oc0);
+  return compare(toHost(rt.queue(0), dOut), expect);
+}
+
 // Sizes are chosen so that each vectorised case has blocks in the interior, blocks
 // with rows (or frames) in the padding and blocks with columns in it: conv_direct
 // runs different code for each.
@@ -192,12 +219,29 @@ std::vector<OpCase> convCases() {
       Spec({1, 7, 3, 4, 9}, {3, 7, 1, 1, 1}).res().view(),
       Spec({2, 6, 5, 4, 11}, {9, 6, 5, 1, 1}, Act::Sigmoid).res().view(),
       Spec({1, 4, 3, 5, 6}, {2, 4, 3, 3, 3}).res().view().force(plan(P::Generic, 1, 1, 1, 8)),
+      // IGEV's hourglass: 3×3×3 stride 2 (even and odd extents, frames and rows at the edges).
+      Spec({1, 8, 8, 8, 40}, {16, 8, 3, 3, 3}, Act::LeakyReLU001).s(2),
+      Spec({2, 3, 7, 5, 37}, {5, 3, 3, 3, 3}, Act::ReLU).s(2).view(),
+      Spec({1, 4, 5, 6, 9}, {3, 4, 3, 3, 3}).s(2).res().force(plan(P::Generic, 1, 1, 1, 8)),
   };
   std::vector<OpCase> cases;
   for (const Spec& s : specs)
     cases.push_back({s.x.size() == 5 ? "Conv3d" : "Conv2d", describe(s),
                      [s](ocl::Runtime& rt, std::mt19937& rng) { return runCase(s, rt, rng); }});
   cases.push_back({"foldBatchNorm", "conv3x3 5->7 then BN", foldCase});
+  // IGEV's: spx heads 2-D 64→9 with bias, hourglass 3-D 48→32, 16→8 (and one width, odd
+  // channel counts, views).
+  const std::vector<TransposeSpec> transposed = {
+      {{1, 64, 5, 7}, 9, Act::None, true, false},       {{2, 6, 1, 1}, 3, Act::LeakyReLU001, false, true},
+      {{1, 8, 3, 4, 5}, 16, Act::LeakyReLU001, false, false}, {{1, 5, 2, 3, 17}, 11, Act::None, true, true},
+      {{2, 3, 1, 1, 1}, 2, Act::ReLU, true, false}};
+  for (const auto& t : transposed) {
+    std::string name = "x" + ocl::shapeString(t.x) + " O" + std::to_string(t.outChannels);
+    if (t.act != Act::None) name += " act" + std::to_string(static_cast<int>(t.act));
+    if (t.bias) name += " +bias";
+    if (t.views) name += " views";
+    cases.push_back({"ConvTranspose2x", name, [t](ocl::Runtime& rt, std::mt19937& rng) { return transposeCase(t, rt, rng); }});
+  }
   return cases;
 }
 

@@ -40,6 +40,22 @@ std::vector<OpCase> convexUpsampleCases() {
                      return compare(toHost(rt.queue(0), out.wide),
                                     embedChannels(ref::convexUpsample(f, m, 4, 4.f), 1, 3));
                    }});
+  // IGEV's context upsampling: rate 4, disparities ×4, weights per full-resolution pixel.
+  for (const ocl::Shape& s : std::vector<ocl::Shape>{{1, 1, 5, 7}, {2, 1, 1, 1}, {1, 1, 8, 16}})
+    cases.push_back({"contextUpsample", ocl::shapeString(s) + " x4", [s](ocl::Runtime& rt, std::mt19937& rng) {
+                       auto d = smoothField(rng, s, 30, 1, 2);
+                       auto m = randomHost(rng, {s[0], 9, 4 * s[2], 4 * s[3]}, -8, 8);
+                       ocl::Tensor out(rt, {s[0], 1, 4 * s[2], 4 * s[3]});
+                       ops::contextUpsample(rt.queue(0), toDevice(rt, d), toDevice(rt, m), out, 4, 4.f);
+                       return compare(toHost(rt.queue(0), out), ref::contextUpsample(d, m, 4, 4.f));
+                     }});
+  cases.push_back({"contextUpsample", "views", [](ocl::Runtime& rt, std::mt19937& rng) {
+                     auto d = smoothField(rng, {2, 1, 3, 5}, 30, 1, 2), m = randomHost(rng, {2, 9, 12, 20}, -8, 8);
+                     auto dd = toDeviceView(rt, d, 1, 2), dm = toDeviceView(rt, m, 0, 10);
+                     auto out = toDeviceView(rt, HostTensor({2, 1, 12, 20}), 1, 3);
+                     ops::contextUpsample(rt.queue(0), dd.view, dm.view, out.view, 4, 4.f);
+                     return compare(toHost(rt.queue(0), out.wide), embedChannels(ref::contextUpsample(d, m, 4, 4.f), 1, 3));
+                   }});
   return cases;
 }
 

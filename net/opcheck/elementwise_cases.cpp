@@ -10,7 +10,7 @@ std::vector<OpCase> elementwiseCases() {
   const std::vector<std::pair<ops::Act, const char*>> acts = {
       {ops::Act::None, "none"},    {ops::Act::ReLU, "relu"}, {ops::Act::LeakyReLU01, "leaky"},
       {ops::Act::GELU, "gelu"},    {ops::Act::Sigmoid, "sigmoid"}, {ops::Act::Tanh, "tanh"},
-      {ops::Act::ReLU6, "relu6"}};
+      {ops::Act::ReLU6, "relu6"}, {ops::Act::LeakyReLU001, "leaky0.01"}};
   for (const auto& s : shapes) {
     const std::string sz = ocl::shapeString(s);
     for (const auto& [act, actName] : acts)

@@ -7,7 +7,8 @@ namespace bidacl::opcheck {
 std::vector<OpCase> allCases() {
   std::vector<OpCase> all;
   for (auto* list : {&elementwiseCases, &convCases, &warpCases, &correlationCases, &convexUpsampleCases, &normCases,
-                     &poolCases, &resizeCases, &padCases, &softmaxCases, &copyCases, &alignmentFilterCases}) {
+                     &poolCases, &resizeCases, &padCases, &softmaxCases, &copyCases, &alignmentFilterCases,
+                     &costVolumeCases}) {
     auto cases = (*list)();
     all.insert(all.end(), cases.begin(), cases.end());
   }

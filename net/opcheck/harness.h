@@ -43,6 +43,7 @@ std::vector<OpCase> padCases();
 std::vector<OpCase> softmaxCases();
 std::vector<OpCase> copyCases();
 std::vector<OpCase> convCases();
+std::vector<OpCase> costVolumeCases();
 
 // Helpers for writing cases.
 HostTensor randomHost(std::mt19937& rng, ocl::Shape shape, float lo = -1.f, float hi = 1.f);

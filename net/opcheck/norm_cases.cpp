@@ -21,9 +21,9 @@ std::vector<OpCase> normCases() {
   std::vector<OpCase> cases;
   const std::vector<std::pair<ocl::Shape, ops::Act>> shapes = {
       {{1, 1, 1, 1}, ops::Act::None}, {{2, 3, 7, 5}, ops::Act::ReLU}, {{1, 2, 97, 131}, ops::Act::None},
-      {{2, 5, 33, 17}, ops::Act::ReLU}};
+      {{2, 5, 33, 17}, ops::Act::ReLU}, {{1, 4, 20, 36}, ops::Act::LeakyReLU001}};
   for (const auto& [s, act] : shapes) {
-    const std::string name = ocl::shapeString(s) + (act == ops::Act::ReLU ? " relu" : "");
+    const std::string name = ocl::shapeString(s) + (act == ops::Act::ReLU ? " relu" : act == ops::Act::LeakyReLU001 ? " leaky0.01" : "");
     cases.push_back({"instanceNorm", name, [s = s, act = act](ocl::Runtime& rt, std::mt19937& rng) {
                        auto x = randomHost(rng, s, kLo, kHi);
                        ocl::Tensor dx = toDevice(rt, x), out(rt, s);

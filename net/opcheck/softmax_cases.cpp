@@ -21,6 +21,14 @@ std::vector<OpCase> softmaxCases() {
                      ops::softmaxChannels(rt.queue(0), io.view, io.view);
                      return io.check(rt.queue(0), ref::softmaxChannels(x));
                    }});
+  // IGEV's initial disparity: 128 candidates with logits spread like its classifier's.
+  for (const ocl::Shape& s : std::vector<ocl::Shape>{{1, 128, 5, 21}, {2, 7, 3, 3}})
+    cases.push_back({"disparityRegression", ocl::shapeString(s), [s](ocl::Runtime& rt, std::mt19937& rng) {
+                       auto x = randomHost(rng, s, -15, 15);
+                       ocl::Tensor out(rt, {s[0], 1, s[2], s[3]});
+                       ops::disparityRegression(rt.queue(0), toDevice(rt, x), out);
+                       return compare(toHost(rt.queue(0), out), ref::disparityRegression(x));
+                     }});
   return cases;
 }
 

@@ -3,7 +3,8 @@
 
 namespace bidacl::ops {
 // Epilogues fused into kernels; the values match the ACT_* codes of kernels/common.cl.
-enum class Act : int { None = 0, ReLU = 1, LeakyReLU01 = 2, GELU = 3, Sigmoid = 4, Tanh = 5, ReLU6 = 6 };
+enum class Act : int { None = 0, ReLU = 1, LeakyReLU01 = 2, GELU = 3, Sigmoid = 4, Tanh = 5, ReLU6 = 6,
+                       LeakyReLU001 = 7 };  // LeakyReLU01: slope 0.1; LeakyReLU001: 0.01, PyTorch's default (IGEV)
 
 // The build option that selects the epilogue in a kernel program.
 inline std::string actOption(Act a) { return "-DACT=" + std::to_string(static_cast<int>(a)); }

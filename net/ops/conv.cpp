@@ -130,11 +130,15 @@ ConvPlan Conv2d::plan(const ocl::Shape& input) const { return core_.plan(fold(in
 Conv3d::Setup Conv3d::setup(const ref::HostTensor& w, const Conv3dOptions& o) {
   Setup s{};
   for (int i = 0; i < 3; ++i) s.k[i] = asInt(w.dim(2 + i), "Conv3d");
+  s.s[0] = o.st;
+  s.s[1] = o.sh;
+  s.s[2] = o.sw;
   s.p[0] = padOr(o.pt, s.k[0]);
   s.p[1] = padOr(o.ph, s.k[1]);
   s.p[2] = padOr(o.pw, s.k[2]);
-  const bool spatialPoint = s.k[1] == 1 && s.k[2] == 1 && s.p[1] == 0 && s.p[2] == 0;
-  const bool framePoint = s.k[0] == 1 && s.p[0] == 0;
+  const bool strided = o.st != 1 || o.sh != 1 || o.sw != 1;
+  const bool spatialPoint = !strided && s.k[1] == 1 && s.k[2] == 1 && s.p[1] == 0 && s.p[2] == 0;
+  const bool framePoint = !strided && s.k[0] == 1 && s.p[0] == 0;
   if (spatialPoint && framePoint) {
     s.fold = Fold::Flat;
   } else if (spatialPoint) {
@@ -149,6 +153,9 @@ Conv3d::Setup Conv3d::setup(const ref::HostTensor& w, const Conv3dOptions& o) {
     s.g.pt = s.p[0];
     s.g.ph = s.p[1];
     s.g.pw = s.p[2];
+    s.g.st = s.s[0];
+    s.g.sh = s.s[1];
+    s.g.sw = s.s[2];
   }
   return s;
 }
@@ -165,8 +172,8 @@ Conv3d::Conv3d(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostT
 
 ocl::Shape Conv3d::outputShape(const ocl::Shape& in) const {
   require(in.size() == 5, "Conv3d", "input must be N,C,T,H,W, got " + ocl::shapeString(in));
-  return {in[0], out_, outSize("Conv3d", in[2], s_.k[0], 1, s_.p[0]),
-          outSize("Conv3d", in[3], s_.k[1], 1, s_.p[1]), outSize("Conv3d", in[4], s_.k[2], 1, s_.p[2])};
+  return {in[0], out_, outSize("Conv3d", in[2], s_.k[0], s_.s[0], s_.p[0]),
+          outSize("Conv3d", in[3], s_.k[1], s_.s[1], s_.p[1]), outSize("Conv3d", in[4], s_.k[2], s_.s[2], s_.p[2])};
 }
 
 Conv3d::Folded Conv3d::fold(const ocl::Shape& in, const Tensor* x, const Tensor* out) const {

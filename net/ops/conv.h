@@ -61,15 +61,18 @@ class Conv2d {
 };
 
 struct Conv3dOptions {
+  int st = 1, sh = 1, sw = 1;
   int pt = -1, ph = -1, pw = -1;  // −1: k//2
   std::optional<ConvPlan> plan;
+  Conv3dOptions& stride(int s) { st = sh = sw = s; return *this; }
   Conv3dOptions& padding(int t, int h, int w) { pt = t; ph = h; pw = w; return *this; }
   Conv3dOptions& forcePlan(ConvPlan p) { plan = p; return *this; }
 };
 
-// A 3-D convolution (stride 1) on N,C,T,H,W tensors, with the same epilogue and views
-// as Conv2d. Kernels (1,kh,kw) run as 2-D convs over the N·T images, (kt,1,1) as a
-// (kt,1) conv over each channel's T×(H·W) plane, others (3×3×3) over t as well.
+// A 3-D convolution on N,C,T,H,W tensors, with the same epilogue and views as Conv2d.
+// At stride 1, kernels (1,kh,kw) run as 2-D convs over the N·T images, (kt,1,1) as a
+// (kt,1) conv over each channel's T×(H·W) plane, others (3×3×3) over t as well; strided
+// ones (IGEV's hourglass: 3×3×3 stride 2) always over t, h and w.
 class Conv3d {
  public:
   // weight (O, C, kt, kh, kw), bias (O) or empty.
@@ -87,7 +90,7 @@ class Conv3d {
  private:
   enum class Fold { Flat, Images, TimePlane, Full };
   struct Setup {
-    int k[3], p[3];
+    int k[3], s[3], p[3];
     Fold fold;
     ConvGeometry g;
   };

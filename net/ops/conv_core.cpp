@@ -22,7 +22,7 @@ std::string options(const ConvPlan& p, const ConvGeometry& g, Act act, bool resi
   if (p.path == ConvPlan::Path::Generic) return s;
   return s + " -DVW=" + std::to_string(p.vw) + " -DOB=" + std::to_string(p.ob) + " -DRB=" + std::to_string(p.rb) +
          " -DKT=" + std::to_string(g.kt) + " -DKH=" + std::to_string(g.kh) + " -DKW=" + std::to_string(g.kw) +
-         " -DSH=" + std::to_string(g.sh) + " -DSW=" + std::to_string(g.sw) +
+         " -DST=" + std::to_string(g.st) + " -DSH=" + std::to_string(g.sh) + " -DSW=" + std::to_string(g.sw) +
          " -DDEPTHWISE=" + (p.path == ConvPlan::Path::Depthwise ? "1" : "0") + " -DOB_FAST=" + (p.obFast ? "1" : "0") +
          (p.prefetch ? " -DPREFETCH=" + std::to_string(p.prefetch) : "");
 }
@@ -59,8 +59,8 @@ ConvCore::ConvCore(ocl::Runtime& rt, std::string op, int outChannels, int inChan
     case ConvPlan::Path::Direct:
       require(plan_.path == ConvPlan::Path::Depthwise || g.groups == 1, name,
               "the direct path needs groups 1, got " + std::to_string(g.groups));
-      require(g.st == 1 && g.sh <= 2 && (g.sw <= 2 || plan_.vw == 1), name,
-              "the vectorised paths take strides 1 and 2 (t: 1)");
+      require(g.st <= 2 && g.sh <= 2 && (g.sw <= 2 || plan_.vw == 1), name,
+              "the vectorised paths take strides 1 and 2");
       require(plan_.vw >= 1 && plan_.ob >= 1 && plan_.rb >= 1 && plan_.local >= 1, name, "empty block in plan");
       break;
   }

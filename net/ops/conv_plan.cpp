@@ -36,7 +36,7 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s) {
   const bool gpu = deviceType == "GPU";
   ConvPlan p;
   const bool depthwise = s.groups > 1 && s.groups == s.outChannels && s.inChannels == 1;
-  if ((s.groups > 1 && !depthwise) || s.sh > 2 || s.sw > 2 || s.st != 1) {
+  if ((s.groups > 1 && !depthwise) || s.sh > 2 || s.sw > 2 || s.st > 2) {
     p.path = ConvPlan::Path::Generic;
     p.vw = p.ob = p.rb = 1;
     p.obFast = false;

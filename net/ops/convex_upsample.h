@@ -15,4 +15,11 @@ using ocl::Tensor;
 ::cl::Event convexUpsample(Queue& q, const Tensor& flow, const Tensor& mask, const Tensor& out, int rate,
                            float valueScale, const Events& wait = {});
 
+// IGEV's context_upsample (SPEC-IGEV §9): out(Y, X) = Σ_k softmax_k(logits(Y, X)) ·
+// valueScale · disp at the k-th 3×3 neighbour (zero outside, k = (dy+1)·3 + (dx+1)) of
+// the low-resolution pixel (⌊Y/r⌋, ⌊X/r⌋). disp (N,1,H,W), logits (N,9,rH,rW), out
+// (N,1,rH,rW); views allowed.
+::cl::Event contextUpsample(Queue& q, const Tensor& disp, const Tensor& logits, const Tensor& out, int rate,
+                            float valueScale, const Events& wait = {});
+
 }  // namespace bidacl::ops

@@ -56,12 +56,12 @@ struct Operand {
   cl_int ns, step, cs;
 };
 ::cl::Event volume(Queue& q, const Operand& a, const Operand& b, const Tensor& vol, int batches, int inner, int C,
-                   int P, int Q, const Events& wait) {
+                   int P, int Q, const Events& wait, CorrScale scale = CorrScale::InvSqrtC) {
   auto k = q.runtime->kernel("correlation", "volume_gemm", kOptions);
   const int tilesQ = (Q + kTileQ - 1) / kTileQ, tilesP = (P + kTileP - 1) / kTileP;
   return k.launch(q, ocl::Range(tilesQ, tilesP, batches), ocl::Range(1, std::min(tilesP, 8), 1), wait, a.t, a.ns,
                   a.step, a.cs, b.t, b.ns, b.step, b.cs, vol, cl_int(inner), cl_int(C), cl_int(P), cl_int(Q),
-                  cl_float(1.0 / std::sqrt(double(C))));
+                  cl_float(scale == CorrScale::None ? 1.0 : 1.0 / std::sqrt(double(C))));
 }
 
 ::cl::Event pool(Queue& q, const Tensor& src, const Tensor& dst, int planes, int kh) {
@@ -203,7 +203,8 @@ CorrFeatures corrFeatures(Queue& q, const Tensor& f1, const Tensor& f2, int leve
   return e;
 }
 
-RowCorrPyramid rowPyramid(Queue& q, const Tensor& left, const Tensor& right, int levels, const Events& wait) {
+RowCorrPyramid rowPyramid(Queue& q, const Tensor& left, const Tensor& right, int levels, const Events& wait,
+                          CorrScale scale) {
   const char* op = "rowPyramid";
   const Dims4 a = dims4(op, left, "left"), b = dims4(op, right, "right");
   require(a.n == b.n && a.c == b.c && a.h == b.h, op,
@@ -214,7 +215,7 @@ RowCorrPyramid rowPyramid(Queue& q, const Tensor& left, const Tensor& right, int
   pyr.levels.emplace_back(*q.runtime, ocl::Shape{a.n, a.h, a.w, b.w});
   pyr.ready = volume(q, {left, strideArg(left, op), cl_int(a.w), cl_int(a.h * a.w)},
                      {right, strideArg(right, op), cl_int(b.w), cl_int(b.h * b.w)}, pyr.levels[0], a.n * a.h, a.h, a.c,
-                     a.w, b.w, wait);
+                     a.w, b.w, wait, scale);
   for (int i = 1; i < levels; ++i) {
     const Tensor& prev = pyr.levels.back();
     Tensor next(*q.runtime, {a.n, a.h, a.w, prev.dim(3) / 2});

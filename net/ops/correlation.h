@@ -68,12 +68,15 @@ CorrFeatures corrFeatures(Queue& q, const Tensor& f1, const Tensor& f2, int leve
                        const Events& wait = {});
 
 // RAFT-Stereo's 1-D correlation: level 0 (N, H, W1, W2) = Σ_c left·right / √C along rows,
-// level i the average pooling 1×2 (stride 2, floor) of level i−1 along x2.
+// level i the average pooling 1×2 (stride 2, floor) of level i−1 along x2. IGEV's is the
+// same without the 1/√C (CorrScale::None).
 struct RowCorrPyramid {
   std::vector<Tensor> levels;
   ::cl::Event ready;
 };
-RowCorrPyramid rowPyramid(Queue& q, const Tensor& left, const Tensor& right, int levels, const Events& wait = {});
+enum class CorrScale { InvSqrtC, None };
+RowCorrPyramid rowPyramid(Queue& q, const Tensor& left, const Tensor& right, int levels, const Events& wait = {},
+                          CorrScale scale = CorrScale::InvSqrtC);
 
 // out[i·9 + dx + 4](y, x) = level i sampled linearly (zeros outside) at (x + flow_x)/2^i + dx
 // on row y. flow (N,1|2,H,W1) (channel 0 used), out (N, 9·levels, H, W1), views allowed.

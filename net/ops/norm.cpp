@@ -22,7 +22,8 @@ NormShape checkNorm(const char* op, const Tensor& x, const Tensor& out) {
 }
 
 std::string normOptions(const char* op, Act act) {
-  require(act == Act::None || act == Act::ReLU, op, "only ReLU can be fused into a norm");
+  require(act == Act::None || act == Act::ReLU || act == Act::LeakyReLU001, op,
+          "only ReLU and LeakyReLU 0.01 can be fused into a norm");
   return actOption(act);
 }
 

@@ -16,6 +16,12 @@ HostTensor conv3d(const HostTensor& x, const HostTensor& w, const HostTensor& bi
 HostTensor conv2d(const HostTensor& x, const HostTensor& w, const HostTensor& bias, std::array<int, 2> stride,
                   std::array<int, 2> pad, int groups, ops::Act act, const HostTensor* residual);
 
+// PyTorch's ConvTranspose2d / ConvTranspose3d on NCHW or N,C,T,H,W tensors: weight
+// (C, O, k…) of the input's rank, the same stride and zero padding in every dimension,
+// then bias (O, or empty) and act. Scatters in double.
+HostTensor convTranspose(const HostTensor& x, const HostTensor& w, const HostTensor& bias, int stride, int pad,
+                         ops::Act act);
+
 // Eval-mode batch norm over dim 1 of an N,C,… tensor.
 HostTensor batchNorm(const HostTensor& x, const HostTensor& gamma, const HostTensor& beta, const HostTensor& mean,
                      const HostTensor& var, double eps);

@@ -12,6 +12,7 @@ float activate(float x, ops::Act act) {
     case ops::Act::Sigmoid: return static_cast<float>(1.0 / (1.0 + std::exp(-static_cast<double>(x))));
     case ops::Act::Tanh: return std::tanh(x);
     case ops::Act::ReLU6: return std::min(std::max(x, 0.f), 6.f);
+    case ops::Act::LeakyReLU001: return x > 0.f ? x : 0.01f * x;
     case ops::Act::None: break;
   }
   return x;

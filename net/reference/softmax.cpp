@@ -19,4 +19,18 @@ HostTensor softmaxChannels(const HostTensor& x) {
   return out;
 }
 
+HostTensor disparityRegression(const HostTensor& x) {
+  const HostTensor p = softmaxChannels(x);
+  const int64_t N = x.dim(0), D = x.dim(1), H = x.dim(2), W = x.dim(3);
+  HostTensor out({N, 1, H, W});
+  for (int64_t n = 0; n < N; ++n)
+    for (int64_t y = 0; y < H; ++y)
+      for (int64_t i = 0; i < W; ++i) {
+        double s = 0;
+        for (int64_t d = 0; d < D; ++d) s += static_cast<double>(d) * p(n, d, y, i);
+        out(n, 0, y, i) = static_cast<float>(s);
+      }
+  return out;
+}
+
 }  // namespace bidacl::ref

@@ -1,0 +1,105 @@
+#include "net/igev/update_block.h"
+
+#include "net/ops/elementwise.h"
+#include "net/ops/pool.h"
+#include "net/ops/resize.h"
+
+namespace bidacl::net::igev {
+namespace {
+ops::Conv2d conv(ocl::Runtime& rt, const ParamScope& scope, int in, int out, int kernel) {
+  return ops::Conv2d(rt, scope.get("weight", {out, in, kernel, kernel}), scope.get("bias", {out}));
+}
+
+// convz and convr stacked along the output channels (z first).
+ops::Conv2d stacked(ocl::Runtime& rt, const ParamScope& scope, int hidden, int in) {
+  const ocl::Shape w = {hidden, in, 3, 3}, b = {hidden};
+  const auto wz = scope.sub("convz").get("weight", w), bz = scope.sub("convz").get("bias", b);
+  const auto wr = scope.sub("convr").get("weight", w), br = scope.sub("convr").get("bias", b);
+  ref::HostTensor weight({2 * hidden, in, 3, 3}), bias({2 * hidden});
+  std::copy(wz.data.begin(), wz.data.end(), weight.data.begin());
+  std::copy(wr.data.begin(), wr.data.end(), weight.data.begin() + static_cast<std::ptrdiff_t>(wz.data.size()));
+  std::copy(bz.data.begin(), bz.data.end(), bias.data.begin());
+  std::copy(br.data.begin(), br.data.end(), bias.data.begin() + hidden);
+  return ops::Conv2d(rt, weight, bias);
+}
+
+const ops::PoolParams kPool2x = ops::PoolParams::square(3, 2, 1);  // count_include_pad: divisor 9
+}  // namespace
+
+ConvGRU::ConvGRU(ocl::Runtime& rt, const ParamScope& scope, int hidden, int input)
+    : hidden_(hidden),
+      input_(input),
+      convzr_(stacked(rt, scope, hidden, hidden + input)),
+      convq_(conv(rt, scope.sub("convq"), hidden + input, hidden, 3)) {}
+
+void ConvGRU::step(ocl::Queue& q, const ocl::Tensor& h, const ocl::Tensor& hx, const ocl::Tensor& czrq) const {
+  ocl::Runtime& rt = *q.runtime;
+  const ocl::Tensor hPart = hx.channels(0, hidden_);
+  ops::copy(q, h, hPart);
+  ocl::Tensor zr(rt, {1, 2 * hidden_, h.dim(2), h.dim(3)}), qv(rt, h.shape());
+  const ocl::Tensor czr = czrq.channels(0, 2 * hidden_);
+  convzr_.forward(q, hx, zr, ops::Act::Sigmoid, &czr);
+  ops::mul(q, zr.channels(hidden_, hidden_), h, hPart);
+  const ocl::Tensor cq = czrq.channels(2 * hidden_, hidden_);
+  convq_.forward(q, hx, qv, ops::Act::Tanh, &cq);
+  ops::gruCombine(q, h, zr.channels(0, hidden_), qv);
+}
+
+MotionEncoder::MotionEncoder(ocl::Runtime& rt, const ParamScope& scope, int geoChannels)
+    : convc1_(conv(rt, scope.sub("convc1"), geoChannels, 64, 1)),
+      convc2_(conv(rt, scope.sub("convc2"), 64, 64, 3)),
+      convd1_(conv(rt, scope.sub("convd1"), 1, 64, 7)),
+      convd2_(conv(rt, scope.sub("convd2"), 64, 64, 3)),
+      conv_(conv(rt, scope.sub("conv"), 128, 127, 3)) {}
+
+void MotionEncoder::forward(ocl::Queue& q, const ocl::Tensor& disp, const ocl::Tensor& geo,
+                            const ocl::Tensor& motion) const {
+  ocl::Runtime& rt = *q.runtime;
+  const int64_t h = disp.dim(2), w = disp.dim(3);
+  ocl::Tensor c1(rt, {1, 64, h, w}), d1(rt, {1, 64, h, w}), cat(rt, {1, 128, h, w});
+  convc1_.forward(q, geo, c1, ops::Act::ReLU);
+  convc2_.forward(q, c1, cat.channels(0, 64), ops::Act::ReLU);
+  convd1_.forward(q, disp, d1, ops::Act::ReLU);
+  convd2_.forward(q, d1, cat.channels(64, 64), ops::Act::ReLU);
+  conv_.forward(q, cat, motion.channels(0, 127), ops::Act::ReLU);
+  ops::copy(q, disp, motion.channels(127, 1));
+}
+
+UpdateBlock::UpdateBlock(ocl::Runtime& rt, const ParamScope& scope, int geoChannels)
+    : encoder_(rt, scope.sub("encoder"), geoChannels),
+      gru04_(rt, scope.sub("gru04"), 128, 128 + 128),
+      gru08_(rt, scope.sub("gru08"), 128, 128 + 128),
+      gru16_(rt, scope.sub("gru16"), 128, 128),
+      dispHead1_(conv(rt, scope.sub("disp_head.conv1"), 128, 256, 3)),
+      dispHead2_(conv(rt, scope.sub("disp_head.conv2"), 256, 1, 3)),
+      maskFeat_(conv(rt, scope.sub("mask_feat_4.0"), 128, 32, 3)) {}
+
+void UpdateBlock::step(ocl::Queue& q, GruLevels& levels, const ocl::Tensor& geo, const ocl::Tensor& disp,
+                       const ocl::Tensor& maskFeat) const {
+  ocl::Runtime& rt = *q.runtime;
+  auto& net = levels.net;
+  const auto inputOf = [&](const ConvGRU& gru, const ocl::Tensor& h) {
+    return ocl::Tensor(rt, {1, gru.hidden() + gru.input(), h.dim(2), h.dim(3)});
+  };
+  // gru16: x = pool2x(h1).
+  ocl::Tensor hx16 = inputOf(gru16_, net[2]);
+  ops::avgPool(q, net[1], hx16.channels(128, 128), kPool2x);
+  gru16_.step(q, net[2], hx16, levels.context[2]);
+  // gru08: x = [pool2x(h0), interp(h2 → h1)], with the new h2.
+  ocl::Tensor hx08 = inputOf(gru08_, net[1]);
+  ops::avgPool(q, net[0], hx08.channels(128, 128), kPool2x);
+  ops::resizeBilinear(q, net[2], hx08.channels(256, 128), true);
+  gru08_.step(q, net[1], hx08, levels.context[1]);
+  // gru04: x = [motion, interp(h1 → h0)], with the new h1.
+  ocl::Tensor hx04 = inputOf(gru04_, net[0]);
+  encoder_.forward(q, disp, geo, hx04.channels(128, 128));
+  ops::resizeBilinear(q, net[1], hx04.channels(256, 128), true);
+  gru04_.step(q, net[0], hx04, levels.context[0]);
+
+  ocl::Tensor head(rt, {1, 256, net[0].dim(2), net[0].dim(3)});
+  dispHead1_.forward(q, net[0], head, ops::Act::ReLU);
+  dispHead2_.forward(q, head, disp, ops::Act::None, &disp);
+  maskFeat_.forward(q, net[0], maskFeat, ops::Act::ReLU);
+}
+
+}  // namespace bidacl::net::igev
