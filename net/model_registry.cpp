@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "net/igev/igev_stereo.h"
+
 namespace bidacl::net {
 
 ref::HostTensor ParamRecorder::fetch(const ParamSpec& spec) {
@@ -47,6 +49,8 @@ const ModelRegistry& ModelRegistry::builtin() {
   static const ModelRegistry registry = [] {
     ModelRegistry r;
     // Each network of net/ adds itself here as it lands: r.add({name, summary, declare}).
+    r.add({"igevstereo", "IGEV-Stereo (release configuration): positive disparity",
+           [](ocl::Runtime& rt, const ParamScope& s) { IgevStereo(rt, s); }});
     return r;
   }();
   return registry;
