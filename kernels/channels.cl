@@ -65,7 +65,10 @@ __kernel void softmax_channels(CTENSOR(x), int x_ns, TENSOR(out), int out_ns, in
 }
 
 // IGEV's initial disparity: softmax over the D channels (candidates d = 0 … D−1) of each
-// pixel, then Σ_d d · p_d (disparity_regression). out (N, 1, H, W).
+// pixel, then Σ_d d · p_d (disparity_regression). out (N, 1, H, W). The sums run in blocks
+// of 8 candidates: a plain running sum over 128 terms of up to 127·p loses ~1e-6 of the
+// result, which the iterations then carry into the geo lookups (PyTorch sums pairwise).
+#define REGRESSION_BLOCK 8
 __kernel void disparity_regression(CTENSOR(x), int x_ns, TENSOR(out), int out_ns, int channels, int plane) {
   const int p0 = get_global_id(0) * 16, n = get_global_id(1);
   if (p0 >= plane) return;
@@ -74,9 +77,18 @@ __kernel void disparity_regression(CTENSOR(x), int x_ns, TENSOR(out), int out_ns
   float16 m = load_run(xp, count);
   for (int c = 1; c < channels; ++c) m = fmax(m, load_run(xp + c * plane, count));
   float16 s = 0.0f;
-  for (int c = 0; c < channels; ++c) s += exp(load_run(xp + c * plane, count) - m);
+  for (int c0 = 0; c0 < channels; c0 += REGRESSION_BLOCK) {
+    float16 part = 0.0f;
+    for (int c = c0; c < min(c0 + REGRESSION_BLOCK, channels); ++c) part += exp(load_run(xp + c * plane, count) - m);
+    s += part;
+  }
   const float16 inv = 1.0f / s;
   float16 d = 0.0f;
-  for (int c = 0; c < channels; ++c) d += (exp(load_run(xp + c * plane, count) - m) * inv) * (float)c;
+  for (int c0 = 0; c0 < channels; c0 += REGRESSION_BLOCK) {
+    float16 part = 0.0f;
+    for (int c = c0; c < min(c0 + REGRESSION_BLOCK, channels); ++c)
+      part += (exp(load_run(xp + c * plane, count) - m) * inv) * (float)c;
+    d += part;
+  }
   store_run(d, PTR(out) + n * out_ns + p0, count);
 }

@@ -155,7 +155,7 @@ __attribute__((always_inline)) inline void add_tap(vec acc[RB][OB], vec v, const
 #define ALL_TAPS(ROW, X, KEEP, UNROLL)                                         \
   _Pragma(UNROLL) for (int kx = 0; kx < KW; ++kx) {                            \
     _Pragma(UNROLL) for (int r = 0; r < ROWS_IN; ++r)                          \
-      add_tap(acc, KEEP(r, LOAD_INSIDE(ROW(r), (X) + kx)), wk, r, kx);          \
+      add_tap(SUMS, KEEP(r, LOAD_INSIDE(ROW(r), (X) + kx)), wk, r, kx);         \
   }
 #define AS_IS(r, v) (v)
 
@@ -171,11 +171,29 @@ __attribute__((always_inline)) inline void add_tap(vec acc[RB][OB], vec v, const
 // (rows outside all zero) and reads from there, in loops rather than unrolled: it is
 // the rarest case and unrolling it would add a third of the build time. Frames
 // outside are skipped.
+// SUM_BLOCKS: the taps of each input channel are summed apart and then added to acc
+// (two-level summation): 3×3×3 convs over many channels (IGEV's hourglass, ~1300 terms)
+// then round like a blocked GEMM rather than one long running sum.
+#ifndef SUM_BLOCKS
+#define SUM_BLOCKS 0
+#endif
+#if SUM_BLOCKS
+#define SUMS part
+#else
+#define SUMS acc
+#endif
 __attribute__((always_inline)) inline void accumulate(vec acc[RB][OB], const __global float* xn,
                                                       const __global float* wp, int cin, int in_cs, int in_ts,
                                                       int t, int T, int pt, int xi0, int yi0, int H, int W,
                                                       const int edge) {
   for (int c = 0; c < cin; ++c) {
+#if SUM_BLOCKS
+    vec part[RB][OB];
+#pragma unroll
+    for (int j = 0; j < RB; ++j)
+#pragma unroll
+      for (int o = 0; o < OB; ++o) part[j][o] = (vec)(0.0f);
+#endif
 #pragma unroll
     for (int kt = 0; kt < KT; ++kt) {
       const int ti = t * ST + kt - pt;
@@ -215,6 +233,12 @@ __attribute__((always_inline)) inline void accumulate(vec acc[RB][OB], const __g
       ALL_TAPS(INPUT_ROW, xi0, AS_IS, "unroll")
 #undef INPUT_ROW
     }
+#if SUM_BLOCKS
+#pragma unroll
+    for (int j = 0; j < RB; ++j)
+#pragma unroll
+      for (int o = 0; o < OB; ++o) acc[j][o] += part[j][o];
+#endif
   }
 }
 

@@ -38,7 +38,12 @@ __kernel void conv_transpose_x2(CTENSOR(x), int in_ns, int C, int T, int H, int 
 #endif
   const int plane = H * W, cs = T * plane;
   const __global float* wp = PTR(w) + ob * (C * KT * 16 * OB);
+  // Each input channel's taps are summed apart, then added (two-level summation, as the
+  // 3-D convs in conv.cl).
   for (int c = 0; c < C; ++c) {
+    float pe[OB], po[OB];
+#pragma unroll
+    for (int o = 0; o < OB; ++o) pe[o] = po[o] = 0.0f;
     const __global float* xc = PTR(x) + n * in_ns + c * cs;
     for (int a = 0; a < ntaps_t; ++a) {
       const int ti = ta - a, kt = kta + 2 * a;
@@ -52,10 +57,15 @@ __kernel void conv_transpose_x2(CTENSOR(x), int in_ns, int C, int T, int H, int 
         const __global float* wk = wp + ((c * KT + kt) * 4 + ky) * 4 * OB;
 #pragma unroll
         for (int o = 0; o < OB; ++o) {
-          even[o] = fma(xm, wk[1 * OB + o], fma(xl, wk[3 * OB + o], even[o]));
-          odd[o] = fma(xr, wk[0 * OB + o], fma(xm, wk[2 * OB + o], odd[o]));
+          pe[o] = fma(xm, wk[1 * OB + o], fma(xl, wk[3 * OB + o], pe[o]));
+          po[o] = fma(xr, wk[0 * OB + o], fma(xm, wk[2 * OB + o], po[o]));
         }
       }
+    }
+#pragma unroll
+    for (int o = 0; o < OB; ++o) {
+      even[o] += pe[o];
+      odd[o] += po[o];
     }
   }
   const int oplane = To * Ho * Wo;

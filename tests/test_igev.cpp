@@ -133,7 +133,8 @@ TEST_CASE("IgevStereo loads a synthesized checkpoint strictly and refuses anothe
   REQUIRE(igev);
   const auto params = net::declaredParams(*igev, rt);
   CHECK(params.keys() == 770);
-  CHECK(params.learnable() == 12598114);
+  // 12,598,114 in the release; cost_agg.conv1_up.bn's weight and bias (16) are never read.
+  CHECK(params.learnable() + 16 == 12598114);
   {
     const checkpoint::StateDict sd = detweights::synthesize(params.specs);
     checkpoint::CheckpointWeights source(sd, true, "igevstereo");

@@ -80,6 +80,23 @@ ocl::Tensor IgevStereo::initialDispUp(ocl::Queue& q, const ocl::Tensor& featureL
   return up;
 }
 
+// The volumes of §3–4 are 8 × D × h × w each (236 MB at 720p): each goes back to the
+// pool as soon as its consumer is enqueued (launches track their buffers), so the next
+// volume of that size reuses it.
+ocl::Tensor IgevStereo::geometryVolume(ocl::Queue& q, const ocl::Tensor& matchLeft, const ocl::Tensor& matchRight,
+                                       const igev::FeatureMaps& left, IgevTrace* trace) const {
+  ocl::Tensor cost;
+  {
+    ocl::Tensor gwc(*q.runtime, {1, kGroups, kMaxDisp / 4, matchLeft.dim(2), matchLeft.dim(3)});
+    ops::groupwiseCorrelation(q, matchLeft, matchRight, gwc, kGroups);
+    cost = corrStem_.forward(q, gwc);
+    if (trace) trace->gwcVolume = gwc;
+  }
+  corrFeatureAtt_.apply(q, cost, left.x4);
+  if (trace) trace->hourglassInput = cost;
+  return costAgg_.forward(q, cost, left);
+}
+
 ocl::Tensor IgevStereo::forwardPadded(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,
                                       IgevTrace* trace) const {
   ocl::Runtime& rt = *q.runtime;
@@ -111,13 +128,8 @@ ocl::Tensor IgevStereo::forwardPadded(ocl::Queue& q, const ocl::Tensor& left, co
   const ocl::Tensor matchLeft = match(left0), matchRight = match(right0);
 
   const int64_t D = kMaxDisp / 4, h = matchLeft.dim(2), w = matchLeft.dim(3);
-  ocl::Tensor gwc(rt, {1, kGroups, D, h, w});
-  ops::groupwiseCorrelation(q, matchLeft, matchRight, gwc, kGroups);
-  const ocl::Tensor cost = corrStem_.forward(q, gwc);
-  corrFeatureAtt_.apply(q, cost, left0);
-  igev::FeatureMaps hourglassFeatures = fl;
-  hourglassFeatures.x4 = left0;
-  const ocl::Tensor geoVolume = costAgg_.forward(q, cost, hourglassFeatures);
+  fl.x4 = left0;
+  const ocl::Tensor geoVolume = geometryVolume(q, matchLeft, matchRight, fl, trace);
 
   ocl::Tensor logits(rt, {1, 1, D, h, w});
   classifier_.forward(q, geoVolume, logits);
@@ -126,8 +138,6 @@ ocl::Tensor IgevStereo::forwardPadded(ocl::Queue& q, const ocl::Tensor& left, co
   if (trace) {
     trace->matchLeft = matchLeft;
     trace->matchRight = matchRight;
-    trace->gwcVolume = gwc;
-    trace->hourglassInput = cost;
     trace->geoEncodingVolume = geoVolume;
     trace->classifierLogits = logits.reshaped({1, D, h, w});
     ocl::Tensor d0(rt, disp.shape());

@@ -56,6 +56,9 @@ class IgevStereo {
   };
   static Stem stem(ocl::Runtime& rt, const ParamScope& scope, int in, int out);
   static ocl::Tensor runStem(ocl::Queue& q, const Stem& s, const ocl::Tensor& x);
+  // left: the left image's feature maps with x4 = [f4, stem_4x] (96 channels).
+  ocl::Tensor geometryVolume(ocl::Queue& q, const ocl::Tensor& matchLeft, const ocl::Tensor& matchRight,
+                             const igev::FeatureMaps& left, IgevTrace* trace) const;
   ocl::Tensor initialDispUp(ocl::Queue& q, const ocl::Tensor& featureLeft0, const ocl::Tensor& stem2x,
                             const ocl::Tensor& initDisp) const;
 

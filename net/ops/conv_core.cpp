@@ -23,7 +23,8 @@ std::string options(const ConvPlan& p, const ConvGeometry& g, Act act, bool resi
   return s + " -DVW=" + std::to_string(p.vw) + " -DOB=" + std::to_string(p.ob) + " -DRB=" + std::to_string(p.rb) +
          " -DKT=" + std::to_string(g.kt) + " -DKH=" + std::to_string(g.kh) + " -DKW=" + std::to_string(g.kw) +
          " -DST=" + std::to_string(g.st) + " -DSH=" + std::to_string(g.sh) + " -DSW=" + std::to_string(g.sw) +
-         " -DDEPTHWISE=" + (p.path == ConvPlan::Path::Depthwise ? "1" : "0") + " -DOB_FAST=" + (p.obFast ? "1" : "0") +
+         " -DDEPTHWISE=" + (p.path == ConvPlan::Path::Depthwise ? "1" : "0") +
+         " -DSUM_BLOCKS=" + (g.kt > 1 ? "1" : "0") + " -DOB_FAST=" + (p.obFast ? "1" : "0") +
          (p.prefetch ? " -DPREFETCH=" + std::to_string(p.prefetch) : "");
 }
 

@@ -74,8 +74,11 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s) {
   }
   p.path = ConvPlan::Path::Direct;
   p.obFast = true;
-  p.ob = std::min(16, pow2AtLeast(s.outChannels));
-  p.rb = std::max(1, 16 / p.ob);
+  // 3-D kernels sum each input channel's taps apart (SUM_BLOCKS in kernels/conv.cl): the
+  // partial sums double the accumulators, so half the block keeps them in registers.
+  const int accumulators = s.kt > 1 ? 8 : 16;
+  p.ob = std::min(accumulators, pow2AtLeast(s.outChannels));
+  p.rb = std::max(1, accumulators / p.ob);
   return p;
 }
 
