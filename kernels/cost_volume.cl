@@ -1,6 +1,5 @@
 // IGEV-Stereo's cost volumes at 1/4 resolution, (N, G, D, H, W): explicitly vectorised,
-// a work-item takes 16 consecutive columns of one row (the last block of a row moved
-// left to end at the row's end, common.cl block_start).
+// a work-item takes 16 consecutive columns of one row.
 
 #ifndef CPG
 #define CPG 12
@@ -8,7 +7,8 @@
 
 // Group-wise correlation: V[g][d][y][x] = mean over the CPG channels c of group g of
 // L[c][y][x] · R[c][y][x − d] for x ≥ d, exactly 0 for x < d. The block's left values
-// stay in registers over all D disparities. Grid: (column blocks, H, N·G).
+// stay in registers over all D disparities; the last block of a row is moved left to end
+// at the row's end (common.cl block_start). Grid: (column blocks, H, N·G).
 __kernel void gwc_volume(CTENSOR(l), int l_ns, CTENSOR(r), int r_ns, TENSOR(out), int groups, int D, int H, int W) {
   const int y = get_global_id(1), ng = get_global_id(2);
   if (16 * (int)get_global_id(0) >= W) return;
@@ -33,11 +33,12 @@ __kernel void gwc_volume(CTENSOR(l), int l_ns, CTENSOR(r), int r_ns, TENSOR(out)
 
 // out[n][c][d] = v[n][c][d] · s[n][c] over each H×W plane: an attention map (N, C, H, W)
 // (dense) broadcast over the D frames; v and out with their item strides (channel views
-// of concatenations). Grid: (column blocks, H, N·C·D); out may alias v.
+// of concatenations). Grid: (column blocks, H, N·C·D); out may alias v, so blocks must
+// not overlap: the last one of a row is partial rather than moved left.
 __kernel void scale_frames(CTENSOR(v), int v_ns, CTENSOR(s), TENSOR(out), int out_ns, int C, int D, int H, int W) {
   const int y = get_global_id(1), ncd = get_global_id(2);
-  if (16 * (int)get_global_id(0) >= W) return;
-  const int x0 = block_start(get_global_id(0), W);
+  const int x0 = 16 * get_global_id(0);
+  if (x0 >= W) return;
   const int plane = H * W, nc = ncd / D, n = nc / C, cd = ncd - n * C * D;
   const int at = cd * plane + y * W;
   const int count = min(16, W - x0);
