@@ -1,5 +1,6 @@
 // IGEV-Stereo per frame (deterministic weights, 32 iterations) at 256×512 and 720×1280:
-// wall time per frame after a warm-up, peak device memory of the pool during the frame
+// wall time per frame (after a warm-up frame at the first size, which builds the
+// programs; the larger size reuses them), peak device memory of the pool during the frame
 // (the 8 × max_disp/4 × H/4 × W/4 cost volumes dominate it), and the kernels that take
 // the most device time (profiling events of every launch of one frame). Figures only.
 #include <algorithm>
@@ -38,9 +39,11 @@ int main(int argc, char** argv) {
   std::printf("device: %s, %d iterations\n", rt.device().name.c_str(), iters);
   detweights::DeterministicWeights weights;
   const net::IgevStereo model(rt, net::ParamScope(weights));
+  bool warm = false;
   for (const auto [h, w] : {std::pair<int64_t, int64_t>{256, 512}, {720, 1280}}) {
     const ocl::Tensor left = image(rt, h, w, 0), right = image(rt, h, w, 9);
-    model.forward(q, left, right, iters).download(q);  // warm-up: program builds, pool buffers
+    if (!warm) model.forward(q, left, right, iters).download(q);
+    warm = true;
     rt.pool().resetPeak();
     const size_t before = rt.pool().stats().inUse;
     std::vector<ocl::LaunchRecord> launches;
@@ -70,6 +73,7 @@ int main(int argc, char** argv) {
     std::sort(top.rbegin(), top.rend());
     for (size_t i = 0; i < std::min<size_t>(top.size(), 10); ++i)
       std::printf("  %8.1f ms  %5.1f%%  %s\n", top[i].first, 100 * top[i].first / device, top[i].second.c_str());
+    std::fflush(stdout);
   }
   return 0;
 }
