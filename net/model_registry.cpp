@@ -6,6 +6,7 @@
 
 #include "net/bidastabilizer/bida_stabilizer.h"
 #include "net/bidastereo/bida_stereo.h"
+#include "net/igev/igev_stereo.h"
 #include "net/raft/raft.h"
 #include "net/raftstereo/raft_stereo.h"
 #include "net/searaft/sea_raft.h"
@@ -63,6 +64,8 @@ const ModelRegistry& ModelRegistry::builtin() {
            [](ocl::Runtime& rt, const ParamScope& s) { BiDAStabilizer(rt, s); }});
     r.add({"bidastereo", "BiDAStereo (TFCL, 3-D update block, its RAFT under raft.model), the video stereo method",
            [](ocl::Runtime& rt, const ParamScope& s) { BiDAStereo(rt, s); }});
+    r.add({"igevstereo", "IGEV-Stereo (release configuration): positive disparity",
+           [](ocl::Runtime& rt, const ParamScope& s) { IgevStereo(rt, s); }});
     return r;
   }();
   return registry;

@@ -10,6 +10,7 @@
 #include "net/bidastereo/bida_stereo.h"
 #include "net/checkpoint/safetensors.h"
 #include "net/detweights.h"
+#include "net/igev/igev_stereo.h"
 #include "net/model_registry.h"
 #include "net/raftstereo/raft_stereo.h"
 #include "tests/golden.h"
@@ -120,6 +121,23 @@ TEST_CASE("raftstereo+stabilizer: the stabilizer's forward on RAFT-Stereo's fram
   const auto stabilizer = deterministicNetwork<net::BiDAStabilizer>();
   const auto reference = stabilizer->forward(rt.queue(0), l, disp).download(rt.queue(0));
   test::checkParity("raftstereo+stabilizer pipeline", ours, negated(reference, {T, 1, kH, kW}));
+}
+
+TEST_CASE("igevstereo+stabilizer: the stabilizer's forward on IGEV-Stereo's negated frames") {
+  auto& rt = test::runtime();
+  const int T = 3, iters = 2;
+  synth::RenderedSource source(kH, kW, T);
+  const auto ours = runMethod("igevstereo+stabilizer", deterministic(iters), source, 50);
+  const auto stereo = deterministicNetwork<net::IgevStereo>();
+  const auto l = video(source, true), r = video(source, false);
+  ocl::Tensor disp(rt, {T, 1, kH, kW});
+  for (int t = 0; t < T; ++t) {
+    const auto d = stereo->forward(rt.queue(0), l.items(t, 1), r.items(t, 1), iters).download(rt.queue(0));
+    disp.items(t, 1).upload(rt.queue(0), negated(d, {1, 1, kH, kW}).data);
+  }
+  const auto stabilizer = deterministicNetwork<net::BiDAStabilizer>();
+  const auto reference = stabilizer->forward(rt.queue(0), l, disp).download(rt.queue(0));
+  test::checkParity("igevstereo+stabilizer pipeline", ours, negated(reference, {T, 1, kH, kW}));
 }
 
 TEST_CASE("sgbm+stabilizer: BiDAStabilizer.forward_batch on SGBM's filled disparities, over several windows") {

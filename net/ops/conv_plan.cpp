@@ -36,7 +36,7 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s) {
   const bool gpu = deviceType == "GPU";
   ConvPlan p;
   const bool depthwise = s.groups > 1 && s.groups == s.outChannels && s.inChannels == 1;
-  if ((s.groups > 1 && !depthwise) || s.sh > 2 || s.sw > 2 || s.st != 1) {
+  if ((s.groups > 1 && !depthwise) || s.sh > 2 || s.sw > 2 || s.st > 2) {
     p.path = ConvPlan::Path::Generic;
     p.vw = p.ob = p.rb = 1;
     p.obFast = false;
@@ -74,8 +74,11 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s) {
   }
   p.path = ConvPlan::Path::Direct;
   p.obFast = true;
-  p.ob = std::min(16, pow2AtLeast(s.outChannels));
-  p.rb = std::max(1, 16 / p.ob);
+  // 3-D kernels sum each input channel's taps apart (SUM_BLOCKS in kernels/conv.cl): the
+  // partial sums double the accumulators, so half the block keeps them in registers.
+  const int accumulators = s.kt > 1 ? 8 : 16;
+  p.ob = std::min(accumulators, pow2AtLeast(s.outChannels));
+  p.rb = std::max(1, accumulators / p.ob);
   return p;
 }
 

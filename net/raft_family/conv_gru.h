@@ -20,6 +20,7 @@ class ConvGRU {
           const std::string& suffix = "");
 
   int hidden() const { return hidden_; }
+  int input() const { return zr_.inChannels() - hidden_; }
   // h (1, hidden, H, W), updated in place. hx (1, hidden + input, H, W) holds x in its
   // channels [hidden, hidden + input); its first `hidden` channels are the GRU's scratch
   // (h, then r·h), so the caller writes x there once and the halves of a SepConvGRU can

@@ -4,7 +4,9 @@
 
 #include "net/bidastabilizer/bida_stabilizer.h"
 #include "net/bidastereo/bida_stereo.h"
+#include "net/igev/igev_stereo.h"
 #include "net/ops/copy.h"
+#include "net/ops/elementwise.h"
 #include "net/raftstereo/raft_stereo.h"
 #include "video/pipeline/frame_loaders.h"
 #include "video/pipeline/stabilizer_stages.h"
@@ -65,6 +67,19 @@ std::unique_ptr<NetworkMethodRun> raftStereo(ocl::Runtime& rt, const NetworkSett
   return std::make_unique<StereoMethodRun>(rt, "raftstereo", frame, net, stabilized ? stabilizer(rt, s) : nullptr);
 }
 
+std::unique_ptr<NetworkMethodRun> igevStereo(ocl::Runtime& rt, const NetworkSettings& s, bool stabilized) {
+  std::shared_ptr<const net::IgevStereo> net = loadNetwork<net::IgevStereo>(rt, s.weights, "igevstereo");
+  const int iters = s.iters;
+  // IGEV predicts positive disparity; the frame stages carry the negative x-flow, which is
+  // also what the release's wrapper hands its stabilizer (it negates IGEV's output).
+  FrameStage frame = [net, iters](ocl::Queue& q, const FrameTensors& f) {
+    const ocl::Tensor d = net->forward(q, f.left, f.right, iters);
+    ops::affine(q, d, d, -1.f);
+    return d;
+  };
+  return std::make_unique<StereoMethodRun>(rt, "igevstereo", frame, net, stabilized ? stabilizer(rt, s) : nullptr);
+}
+
 std::unique_ptr<NetworkMethodRun> sgbmStabilizer(ocl::Runtime& rt, const NetworkSettings& s) {
   if (!s.weights.file.empty())
     throw std::invalid_argument("sgbm+stabilizer takes --stabilizer-weights only (SGBM is weight-free), got --weights " +
@@ -111,6 +126,10 @@ const std::vector<NetworkMethod>& networkMethods() {
        [](ocl::Runtime& rt, const NetworkSettings& s) { return raftStereo(rt, s, false); }},
       {"raftstereo+stabilizer", "RAFT-Stereo per frame, then BiDAStabilizer", 32, 50, 3,
        [](ocl::Runtime& rt, const NetworkSettings& s) { return raftStereo(rt, s, true); }},
+      {"igevstereo", "IGEV-Stereo per frame", 32, 4, 1,
+       [](ocl::Runtime& rt, const NetworkSettings& s) { return igevStereo(rt, s, false); }},
+      {"igevstereo+stabilizer", "IGEV-Stereo per frame, negated as the release does, then BiDAStabilizer", 32, 50, 3,
+       [](ocl::Runtime& rt, const NetworkSettings& s) { return igevStereo(rt, s, true); }},
       {"sgbm+stabilizer", "SGBM per frame, its invalid pixels filled along rows with the farther valid neighbour, then BiDAStabilizer", 0, 50, 3, sgbmStabilizer},
       {"bidastereo", "BiDAStereo over windows of frames", 20, 20, 2,
        [](ocl::Runtime& rt, const NetworkSettings& s) -> std::unique_ptr<NetworkMethodRun> {
