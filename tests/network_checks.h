@@ -4,7 +4,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "net/checkpoint/checkpoint_weights.h"
 #include "net/checkpoint/safetensors.h"
@@ -36,6 +38,33 @@ inline checkpoint::StateDict synthesizedCheckpoint(const std::string& name, cons
   const std::string path = dir / (name + ".safetensors");
   checkpoint::writeSafetensors(detweights::synthesize(net::declaredParams(*net, runtime()).specs), path);
   return checkpoint::loadStateDict(path);
+}
+
+// The checkpoint round trip of a network: its synthesized state dict, loaded strictly,
+// builds a network that computes exactly what the deterministic weights do (`output`
+// runs one); the state dict of the network `other` is refused, naming each of `named`
+// (say a missing, an unexpected and a mis-shaped key).
+template <class Net>
+void checkCheckpointRoundTrip(const std::string& name, const std::string& other,
+                              const std::function<ref::HostTensor(const Net&)>& output,
+                              const std::vector<std::string>& named) {
+  TempDir dir;
+  const checkpoint::StateDict sd = synthesizedCheckpoint(name, dir);
+  checkpoint::CheckpointWeights fromFile(sd, true, name);
+  const Net loaded(runtime(), checkpoint::ParamScope(fromFile));
+  CHECK(fromFile.finish().ok());
+  detweights::DeterministicWeights weights;
+  const Net direct(runtime(), checkpoint::ParamScope(weights));
+  CHECK(output(loaded).data == output(direct).data);
+
+  const checkpoint::StateDict wrong = synthesizedCheckpoint(other, dir);
+  checkpoint::CheckpointWeights strict(wrong, true, name);
+  const std::string message = errorOf([&] {
+    const Net net(runtime(), checkpoint::ParamScope(strict));
+    strict.finish();
+  });
+  for (const auto& key : named) CHECK_MESSAGE(message.find(key) != std::string::npos, key << " is not named in: " << message);
+  CHECK_THROWS_AS(strict.finish(), checkpoint::CheckpointError);
 }
 
 }  // namespace bidacl::test

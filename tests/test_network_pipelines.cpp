@@ -49,20 +49,24 @@ pipeline::LoadedFrame loadFrame(int f, bool withDisparity) {
 pipeline::NetworkStages opStages(ocl::Runtime& rt, net::WindowPlan plan) {
   pipeline::NetworkStages s;
   s.plan = std::move(plan);
+  // Shapes follow the inputs, so a stage never fails on its own when a test feeds frames
+  // of another size: the read that finds them must say so.
   s.frame = [&rt](ocl::Queue& q, const pipeline::FrameTensors& f) {
-    ocl::Tensor d(rt, {1, 1, kH, kW});
+    ocl::Tensor d(rt, {1, 1, f.left.dim(2), f.left.dim(3)});
     ops::axpby(q, f.left.channels(0, 1), f.right.channels(0, 1), d, 1.f, -1.f);
     return d;
   };
   s.pair = [&rt](ocl::Queue& q, const pipeline::FrameTensors& a, const pipeline::FrameTensors& b) {
-    pipeline::PairTensors p{ocl::Tensor(rt, {1, 2, kH, kW}), ocl::Tensor(rt, {1, 2, kH, kW})};
+    const ocl::Shape flow = {1, 2, a.left.dim(2), a.left.dim(3)};
+    pipeline::PairTensors p{ocl::Tensor(rt, flow), ocl::Tensor(rt, flow)};
     ops::axpby(q, b.left.channels(0, 2), a.left.channels(0, 2), p.forward, 1.f, -1.f);
     ops::affine(q, p.forward, p.backward, -1.f);
     return p;
   };
   s.window = [&rt](ocl::Queue& q, const pipeline::WindowTensors& w) {
     const int L = static_cast<int>(w.frames.size());
-    ocl::Tensor mean(rt, {1, 1, kH, kW}), out(rt, {L, 1, kH, kW});
+    const int64_t h = w.frames[0].left.dim(2), wd = w.frames[0].left.dim(3);
+    ocl::Tensor mean(rt, {1, 1, h, wd}), out(rt, {L, 1, h, wd});
     ops::fill(q, mean, 0.f);
     for (const auto& f : w.frames) ops::axpby(q, mean, f.disparity, mean, 1.f, 1.f / static_cast<float>(L));
     for (int l = 0; l < L; ++l) {
@@ -272,7 +276,7 @@ TEST_CASE("the network pipeline's failures name what failed") {
   SUBCASE("a frame of another size") {
     const auto error = test::errorOf([&] { pipeline::runNetwork(rt, kH, kW + 1, loader(), opStages(rt, plan), o); });
     // Two workers read frames 0 and 1 at once: either may fail first.
-    CHECK(error.find(": the left image is (3,6,10), expected (3,6,11)") != std::string::npos);
+    CHECK_MESSAGE(error.find(": the left image is (3,6,10), expected (3,6,11)") != std::string::npos, error);
   }
   SUBCASE("fewer than 2 frames") {
     const auto error =

@@ -72,26 +72,10 @@ TEST_CASE("RAFT's two correlation stores give the golden flow") {
 TEST_CASE("RAFT loads a synthesized checkpoint strictly and refuses RAFT-Stereo's") {
   const Inputs in = goldenInputs();
   if (!in.ok()) return;
-  test::TempDir dir;
-  const checkpoint::StateDict sd = test::synthesizedCheckpoint("raft", dir);
-  checkpoint::CheckpointWeights fromFile(sd, true, "raft");
-  const net::Raft loaded(test::runtime(), checkpoint::ParamScope(fromFile));
-  CHECK(fromFile.finish().ok());
-  detweights::DeterministicWeights weights;
-  const net::Raft direct(test::runtime(), checkpoint::ParamScope(weights));
-  const ref::HostTensor a = run(loaded, in, 2), b = run(direct, in, 2);
-  CHECK(a.data == b.data);
-
-  const checkpoint::StateDict other = test::synthesizedCheckpoint("raftstereo", dir);
-  checkpoint::CheckpointWeights wrong(other, true, "raft");
-  const std::string message = test::errorOf([&] {
-    const net::Raft raft(test::runtime(), checkpoint::ParamScope(wrong));
-    wrong.finish();
-  });
-  CHECK(message.find("update_block.gru.convz1.weight") != std::string::npos);  // missing
-  CHECK(message.find("context_zqr_convs.0.weight") != std::string::npos);      // unexpected
-  CHECK(message.find("update_block.encoder.convc1.weight") != std::string::npos);  // mis-shaped
-  CHECK_THROWS_AS(wrong.finish(), checkpoint::CheckpointError);
+  test::checkCheckpointRoundTrip<net::Raft>("raft", "raftstereo", [&](const net::Raft& raft) { return run(raft, in, 2); },
+                                            {"update_block.gru.convz1.weight",        // missing
+                                             "context_zqr_convs.0.weight",            // unexpected
+                                             "update_block.encoder.convc1.weight"});  // mis-shaped
 }
 
 TEST_CASE("RAFT pads inputs below 128x128 and odd sizes, never NaN") {

@@ -60,26 +60,11 @@ TEST_CASE("RAFT-Stereo reproduces every golden tensor") {
 TEST_CASE("RAFT-Stereo loads a synthesized checkpoint strictly and refuses RAFT's") {
   const Inputs in = goldenInputs();
   if (!in.ok()) return;
-  test::TempDir dir;
-  const checkpoint::StateDict sd = test::synthesizedCheckpoint("raftstereo", dir);
-  checkpoint::CheckpointWeights fromFile(sd, true, "raftstereo");
-  const net::RaftStereo loaded(test::runtime(), checkpoint::ParamScope(fromFile));
-  CHECK(fromFile.finish().ok());
-  detweights::DeterministicWeights weights;
-  const net::RaftStereo direct(test::runtime(), checkpoint::ParamScope(weights));
-  const ref::HostTensor a = run(loaded, in, 2), b = run(direct, in, 2);
-  CHECK(a.data == b.data);
-
-  const checkpoint::StateDict other = test::synthesizedCheckpoint("raft", dir);
-  checkpoint::CheckpointWeights wrong(other, true, "raftstereo");
-  const std::string message = test::errorOf([&] {
-    const net::RaftStereo net(test::runtime(), checkpoint::ParamScope(wrong));
-    wrong.finish();
-  });
-  CHECK(message.find("context_zqr_convs.0.weight") != std::string::npos);      // missing
-  CHECK(message.find("update_block.gru.convz1.weight") != std::string::npos);  // unexpected
-  CHECK(message.find("update_block.mask.2.weight") != std::string::npos);      // mis-shaped
-  CHECK_THROWS_AS(wrong.finish(), checkpoint::CheckpointError);
+  test::checkCheckpointRoundTrip<net::RaftStereo>(
+      "raftstereo", "raft", [&](const net::RaftStereo& net) { return run(net, in, 2); },
+      {"context_zqr_convs.0.weight",        // missing
+       "update_block.gru.convz1.weight",    // unexpected
+       "update_block.mask.2.weight"});      // mis-shaped
 }
 
 TEST_CASE("RAFT-Stereo pads to /32 and crops back") {
