@@ -24,6 +24,15 @@ inline ocl::Tensor toDevice(ocl::Queue& q, const ref::HostTensor& h) {
 
 inline ref::HostTensor toHost(ocl::Queue& q, const ocl::Tensor& t) { return {t.shape(), t.download(q)}; }
 
+// The top-left h×w of a (1,3,H,W) image.
+inline ref::HostTensor cropped(const ref::HostTensor& im, int h, int w) {
+  ref::HostTensor r({1, 3, h, w});
+  for (int c = 0; c < 3; ++c)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) r(0, c, y, x) = im(0, c, y, x);
+  return r;
+}
+
 inline bool allFinite(const ref::HostTensor& t) {
   for (float v : t.data)
     if (!std::isfinite(v)) return false;

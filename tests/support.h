@@ -26,6 +26,14 @@ struct TempDir {
   std::string operator/(const std::string& name) const { return (path / name).string(); }
 };
 
+// The bidacl tool built beside the tests, run with `args`; its stdout and stderr are kept
+// in `dir` (stdout.txt, stderr.txt) and returned with its exit code.
+struct ToolRun {
+  int exitCode;
+  std::string out, err;
+};
+ToolRun runBidacl(const std::string& args, const std::filesystem::path& dir);
+
 // The message of the exception f throws, or "(no error)".
 std::string errorOf(const std::function<void()>& f);
 

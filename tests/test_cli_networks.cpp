@@ -18,24 +18,6 @@ using namespace bidacl;
 
 namespace {
 
-fs::path binary() { return fs::canonical("/proc/self/exe").parent_path().parent_path() / "bidacl"; }
-
-struct Run {
-  int exitCode;
-  std::string out, err;
-};
-
-Run runTool(const std::string& args, const test::TempDir& dir) {
-  const std::string cmd = binary().string() + " " + args + " > " + (dir / "stdout.txt") + " 2> " + (dir / "stderr.txt");
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WEXITSTATUS(status), slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
-}
 
 // 4 rendered frames of 64×128 with their ground-truth disparities.
 struct Video {
@@ -59,9 +41,9 @@ struct Video {
 TEST_CASE("bidacl stabilize writes positive disparities named after its inputs, or refuses") {
   Video v;
   const std::string out = v.dir / "stabilized";
-  auto r = runTool("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out +
+  auto r = test::runBidacl("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out +
                       " --deterministic-weights --window 3 --quiet --summary " + (v.dir / "summary.json"),
-                  v.dir);
+                  v.dir.path);
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   for (int i = 0; i < 4; ++i) {
@@ -69,14 +51,14 @@ TEST_CASE("bidacl stabilize writes positive disparities named after its inputs, 
     CHECK(d.shape == ocl::Shape{1, 64, 128});
   }
   fs::remove_all(out);
-  r = runTool("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --weights " + v.left +
+  r = test::runBidacl("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --weights " + v.left +
                  "/000000.png --quiet",
-             v.dir);
+             v.dir.path);
   CHECK(r.exitCode != 0);
   CHECK(r.err.find("000000.png") != std::string::npos);
   fs::remove(v.disparity + "/000003.pfm");
-  r = runTool("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --deterministic-weights --quiet",
-             v.dir);
+  r = test::runBidacl("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --deterministic-weights --quiet",
+             v.dir.path);
   CHECK(r.exitCode != 0);
   CHECK(r.err.find("holds 4 frames but " + v.disparity + " holds 3 disparity maps") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
@@ -85,7 +67,7 @@ TEST_CASE("bidacl stabilize writes positive disparities named after its inputs, 
 TEST_CASE("bidacl flow writes both directions per pair, named after the frame each flow starts from") {
   Video v;
   const std::string out = v.dir / "flow";
-  const auto r = runTool("flow --method raft --iters 2 --left " + v.left + " --out " + out + " --deterministic-weights --quiet", v.dir);
+  const auto r = test::runBidacl("flow --method raft --iters 2 --left " + v.left + " --out " + out + " --deterministic-weights --quiet", v.dir.path);
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   for (int i = 0; i < 3; ++i) CHECK(io::readFlo(out + "/forward/00000" + std::to_string(i) + ".flo").shape == ocl::Shape{2, 64, 128});
@@ -98,9 +80,9 @@ TEST_CASE("bidacl flow writes both directions per pair, named after the frame ea
 TEST_CASE("bidacl run with a network method: outputs, and the refusals of bad input") {
   Video v;
   const std::string out = v.dir / "result";
-  auto r = runTool("run --method raftstereo --iters 2 --left " + v.left + " --right " + v.right + " --out " + out +
+  auto r = test::runBidacl("run --method raftstereo --iters 2 --left " + v.left + " --right " + v.right + " --out " + out +
                       " --deterministic-weights --quiet --trace " + (v.dir / "trace.json"),
-                  v.dir);
+                  v.dir.path);
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   CHECK(io::readPfm(out + "/000003.pfm").shape == ocl::Shape{1, 64, 128});
@@ -122,7 +104,7 @@ TEST_CASE("bidacl run with a network method: outputs, and the refusals of bad in
   };
   for (const auto& c : cases) {
     CAPTURE(c.args);
-    r = runTool("run " + c.args + " --out " + out + " --quiet", v.dir);
+    r = test::runBidacl("run " + c.args + " --out " + out + " --quiet", v.dir.path);
     CHECK(r.exitCode != 0);
     CHECK(r.err.find(c.message) != std::string::npos);
     CHECK_FALSE(fs::exists(out));

@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "tests/support.h"
 #include "video/io/npy.h"
 #include "video/io/pfm.h"
 #include "video/synth/dataset_writer.h"
@@ -18,25 +19,6 @@ using namespace bidacl;
 
 namespace {
 
-fs::path binary() { return fs::canonical("/proc/self/exe").parent_path().parent_path() / "bidacl"; }
-
-struct Run {
-  int exitCode;
-  std::string out, err;
-};
-
-Run runBidacl(const std::string& args, const fs::path& dir) {
-  const std::string cmd = binary().string() + " " + args + " > " + (dir / "stdout.txt").string() + " 2> " +
-                          (dir / "stderr.txt").string();
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WEXITSTATUS(status), slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
-}
 
 struct Fixture {
   fs::path dir;
@@ -61,7 +43,7 @@ struct Fixture {
 TEST_CASE("bidacl run writes every requested output, a summary and a trace") {
   Fixture f;
   const fs::path out = f.dir / "result";
-  const auto r = runBidacl("run --left " + f.left.string() + " --right " + f.right.string() + " --out " + out.string() +
+  const auto r = test::runBidacl("run --left " + f.left.string() + " --right " + f.right.string() + " --out " + out.string() +
                                " --format pfm,png16,npy --focal 80 --baseline 0.1 --depth --preview --slice-rows 10 --confidence"
                                " --resize 32x64 --trace " + (f.dir / "trace.json").string() + " --quiet",
                            f.dir);
@@ -89,7 +71,7 @@ TEST_CASE("a run that does not fit its memory budget retries with smaller chunks
   // The filter holds about 56 bytes a pixel and frame (48×96: 0.26 MB), and the next
   // chunk's frames and flows are on the device while a chunk is filtered: the 4 frames
   // in one chunk need about 1.1 MB, chunks of 1 with a look-ahead of 1 fit 0.8 MB.
-  auto r = runBidacl("run --left " + f.left.string() + " --right " + f.right.string() + " --out " + out.string() +
+  auto r = test::runBidacl("run --left " + f.left.string() + " --right " + f.right.string() + " --out " + out.string() +
                          " --chunk 8 --lookahead 8 --max-memory 0.8 --quiet",
                      f.dir);
   INFO(r.err);
@@ -97,7 +79,7 @@ TEST_CASE("a run that does not fit its memory budget retries with smaller chunks
   CHECK(r.err.find("ran out of memory; retrying with --chunk 4") != std::string::npos);
   CHECK(fs::exists(out / "000003.pfm"));
   fs::remove_all(out);
-  r = runBidacl("run --left " + f.left.string() + " --right " + f.right.string() + " --out " + out.string() +
+  r = test::runBidacl("run --left " + f.left.string() + " --right " + f.right.string() + " --out " + out.string() +
                     " --max-memory 0.1 --quiet",
                 f.dir);
   CHECK(r.exitCode != 0);
@@ -126,7 +108,7 @@ TEST_CASE("bidacl run refuses bad input with a message and leaves nothing behind
   };
   for (const auto& c : cases) {
     CAPTURE(c.args);
-    const auto r = runBidacl("run " + c.args + " --out " + out.string() + " --quiet", f.dir);
+    const auto r = test::runBidacl("run " + c.args + " --out " + out.string() + " --quiet", f.dir);
     CHECK(r.exitCode != 0);
     CHECK(r.err.find(c.message) != std::string::npos);
     CHECK_FALSE(fs::exists(out));
@@ -134,7 +116,7 @@ TEST_CASE("bidacl run refuses bad input with a message and leaves nothing behind
   fs::copy(f.right / "000001.png", f.dir / "short/000001.png");
   fs::copy(f.right / "000002.png", f.dir / "short/000002.png");
   std::ofstream(f.dir / "short/000003.png") << "not an image";
-  const auto r = runBidacl("run --left " + f.left.string() + " --right " + (f.dir / "short").string() + " --out " +
+  const auto r = test::runBidacl("run --left " + f.left.string() + " --right " + (f.dir / "short").string() + " --out " +
                                out.string() + " --quiet",
                            f.dir);
   CHECK(r.exitCode != 0);

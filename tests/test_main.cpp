@@ -1,7 +1,12 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <sys/wait.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <filesystem>
 #include <random>
 
@@ -21,6 +26,20 @@ std::string sharedPath(const std::string& name) {
   if (std::filesystem::exists(p)) return p;
   std::printf("skipping what needs %s: ../shared is not present\n", p.c_str());
   return "";
+}
+
+ToolRun runBidacl(const std::string& args, const std::filesystem::path& dir) {
+  const auto tool = std::filesystem::canonical("/proc/self/exe").parent_path().parent_path() / "bidacl";
+  const std::string cmd =
+      tool.string() + " " + args + " > " + (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  return {WEXITSTATUS(status), slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
 }
 
 TempDir::TempDir() {

@@ -25,14 +25,6 @@ ref::HostTensor run(const net::Raft& raft, const Inputs& in, int iters, net::Raf
   return test::toHost(q, raft.forward(q, test::toDevice(q, in.image1), test::toDevice(q, in.image2), iters, trace));
 }
 
-// The top-left h×w of a (1,3,H,W) image.
-ref::HostTensor cropped(const ref::HostTensor& im, int h, int w) {
-  ref::HostTensor r({1, 3, h, w});
-  for (int c = 0; c < 3; ++c)
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) r(0, c, y, x) = im(0, c, y, x);
-  return r;
-}
 
 }  // namespace
 
@@ -86,7 +78,7 @@ TEST_CASE("RAFT pads inputs below 128x128 and odd sizes, never NaN") {
   for (const auto& [h, w] : {std::pair<int, int>{60, 90}, {100, 124}, {128, 250}}) {
     CAPTURE(h);
     CAPTURE(w);
-    const ref::HostTensor flow = run(raft, {cropped(in.image1, h, w), cropped(in.image2, h, w)}, 2);
+    const ref::HostTensor flow = run(raft, {test::cropped(in.image1, h, w), test::cropped(in.image2, h, w)}, 2);
     CHECK(flow.shape == ocl::Shape{1, 2, h, w});
     CHECK(test::allFinite(flow));
   }

@@ -27,13 +27,6 @@ ref::HostTensor run(const net::RaftStereo& net, const Inputs& in, int iters, net
   return test::toHost(q, net.forward(q, test::toDevice(q, in.left), test::toDevice(q, in.right), iters, trace));
 }
 
-ref::HostTensor cropped(const ref::HostTensor& im, int h, int w) {
-  ref::HostTensor r({1, 3, h, w});
-  for (int c = 0; c < 3; ++c)
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) r(0, c, y, x) = im(0, c, y, x);
-  return r;
-}
 
 }  // namespace
 
@@ -72,7 +65,7 @@ TEST_CASE("RAFT-Stereo pads to /32 and crops back") {
   if (!in.ok()) return;
   detweights::DeterministicWeights weights;
   const net::RaftStereo net(test::runtime(), checkpoint::ParamScope(weights));
-  const ref::HostTensor flow = run(net, {cropped(in.left, 100, 250), cropped(in.right, 100, 250)}, 2);
+  const ref::HostTensor flow = run(net, {test::cropped(in.left, 100, 250), test::cropped(in.right, 100, 250)}, 2);
   CHECK(flow.shape == ocl::Shape{1, 1, 100, 250});
   CHECK(test::allFinite(flow));
   auto& q = test::runtime().queue(0);
