@@ -22,7 +22,7 @@ ref::HostTensor golden(const std::string& folder, const std::string& file) {
   return {};
 }
 
-void checkParity(const std::string& what, const ref::HostTensor& ours, const ref::HostTensor& golden, double rel) {
+double checkParity(const std::string& what, const ref::HostTensor& ours, const ref::HostTensor& golden, double rel) {
   CAPTURE(what);
   REQUIRE_MESSAGE(ours.count() == golden.count(), what << ": " << ocl::shapeString(ours.shape) << " vs golden "
                                                        << ocl::shapeString(golden.shape));
@@ -39,6 +39,7 @@ void checkParity(const std::string& what, const ref::HostTensor& ours, const ref
                << ", ratio " << (peak > 0 ? worst / peak : worst) << ")");
   CHECK_MESSAGE(finite, what << " has non-finite values");
   CHECK_MESSAGE(worst <= rel * peak, what << ": " << worst << " > " << rel << " * " << peak);
+  return peak > 0 ? worst / peak : worst;
 }
 
 }  // namespace bidacl::test

@@ -11,8 +11,9 @@ namespace bidacl::test {
 ref::HostTensor golden(const std::string& folder, const std::string& file);
 
 // The parity bar of the network issues: max |ours − golden| ≤ rel · max |golden|, shapes
-// equal (element counts equal when the golden adds unit dimensions). Reports both numbers.
-void checkParity(const std::string& what, const ref::HostTensor& ours, const ref::HostTensor& golden,
+// equal (element counts equal when the golden adds unit dimensions). Reports both numbers
+// and returns their ratio.
+double checkParity(const std::string& what, const ref::HostTensor& ours, const ref::HostTensor& golden,
                  double rel = 1e-4);
 
 }  // namespace bidacl::test

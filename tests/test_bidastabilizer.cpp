@@ -3,6 +3,7 @@
 // each call's batch statistics), and loading checkpoints strictly.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -52,14 +53,17 @@ Case goldenCase(const std::string& folder) {
           test::golden(folder, "output.npy")};
 }
 
-// The end-to-end goldens (video → output) go through the flows, and SEA-RAFT-S with these
-// weights amplifies float rounding: its flows differ from the release's by up to 4.4e-5
-// of their range (as two correlation paths of ours differ from each other: 1.4e-3 px
-// after 4 iterations), and the stabilizer's alignments turn that into 3–4.5e-4 of the
-// output's range at a few disparity edges. So these outputs are held to 1e-3 (the figures
-// are printed): far below what a wrong window, keep rule, padding or flow direction gives
-// (errors of whole pixels); the stabilizer itself meets the 1e-4 bar on the release's
-// flows, and our flows meet it against the release's.
+// The end-to-end goldens (video → output) go through the flows, and with these weights
+// that computation is ill-conditioned at the level of float rounding: flipping the last
+// bit of half the input pixels (a relative change of 6e-8) moves SEA-RAFT-S's flows by
+// 3–6e-5 of their range and the stabilizer's output by 2.6–4e-4 of its range, at a few
+// disparity edges where the alignments sample steep slopes. Our flows differ from the
+// release's by 4.4e-5 and the outputs by 2.8–4.4e-4: the same spread, which no float32
+// implementation that does not reproduce the release's every summation order can avoid.
+// The conditioning test below measures it, so the 1e-4 bar is checked where it is
+// meaningful (the stabilizer on the release's flows; our flows against the release's)
+// and these outputs are held to 1e-3: far below what a wrong window, keep rule, padding
+// or flow direction gives (errors of whole pixels).
 struct EndToEnd {
   const char* folder;
   int kernelSize;  // 0: forward (one window), else forwardBatch
@@ -185,4 +189,25 @@ TEST_CASE("a synthesized stabilizer checkpoint loads strictly; another network's
   const net::BiDAStabilizer wrong(rt, checkpoint::ParamScope(refused));
   CHECK_THROWS_WITH_AS(refused.finish(), doctest::Contains("searaft.pth: does not fit bidastabilizer"),
                        checkpoint::CheckpointError);
+}
+
+TEST_CASE("end to end: the outputs are as close to the release's as rounding-level input changes move them") {
+  const EndToEnd& e = kEndToEnd[0];
+  const auto& [ours, golden] = endToEnd(e);
+  if (golden.data.empty()) return;
+  const Case c = goldenCase(e.folder);
+  // The last bit of half the pixels flipped up or down, in a fixed pseudo-random pattern.
+  ref::HostTensor video = c.video;
+  uint32_t state = 12345;
+  for (float& x : video.data) {
+    state = state * 1664525u + 1013904223u;
+    if (state >> 31) x = std::nextafter(x, (state & 0x40000000u) ? 1e9f : -1e9f);
+  }
+  auto& q = test::runtime().queue(0);
+  const ref::HostTensor perturbed = host(q, stabilizer().forward(q, frames(q, video, 3), frames(q, c.disp, 1)));
+  const double spread = test::checkParity("output from the perturbed input vs ours (spread)", perturbed,
+                                          ref::HostTensor(golden.shape, ours.data), 1e-3);
+  const double error = test::checkParity("ours vs the release", ours, golden, 1e-3);
+  CHECK_MESSAGE(spread > 1e-4, "the input's rounding alone moves the output beyond the 1e-4 bar");
+  CHECK_MESSAGE(error < 2 * spread, "we are no farther from the release than rounding-level input changes reach");
 }
