@@ -1,6 +1,7 @@
 #include "cl/buffer_pool.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "cl/error.h"
 
@@ -58,7 +59,18 @@ std::shared_ptr<DeviceBuffer> BufferPool::acquire(size_t bytes) {
     b->hazards_ = std::move(entry.second);
     return b;
   }
+  // A miss means the sizes in demand have changed (a new scale, window or image size).
+  // Free buffers beyond half the bytes in use are then unlikely to be asked for soon,
+  // and on host-memory devices (PoCL) they are process memory: the largest go back.
+  std::vector<::cl::Buffer> evicted;
+  while (!free_.empty() && stats_.reserved - stats_.inUse > stats_.inUse / 2) {
+    const auto largest = std::prev(free_.end());
+    stats_.reserved -= largest->first;
+    evicted.push_back(std::move(largest->second.first));
+    free_.erase(largest);
+  }
   lock.unlock();
+  evicted.clear();
   cl_int err = CL_SUCCESS;
   ::cl::Buffer buffer(context_, CL_MEM_READ_WRITE, rounded, nullptr, &err);
   if (err == CL_MEM_OBJECT_ALLOCATION_FAILURE || err == CL_OUT_OF_RESOURCES ||

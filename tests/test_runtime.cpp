@@ -123,6 +123,19 @@ TEST_CASE("the buffer pool reuses freed allocations and tracks the peak") {
   CHECK(pool.stats().reserved == 0);
 }
 
+TEST_CASE("a pool miss returns free buffers beyond half the bytes in use, largest first") {
+  ocl::Runtime rt("", 1);
+  auto& pool = rt.pool();
+  const ocl::Tensor live(rt, {4096});
+  { const ocl::Tensor a(rt, {1024}), b(rt, {1536}); }
+  CHECK(pool.stats().reserved == 16384 + 4096 + 6144);
+  { const ocl::Tensor again(rt, {1536}); }  // a hit evicts nothing
+  CHECK(pool.stats().reserved == 16384 + 4096 + 6144);
+  { const ocl::Tensor c(rt, {512}); }  // a miss: 10240 free > 8192, so the 6144 go
+  CHECK(pool.stats().reserved == 16384 + 4096 + 2048);
+  CHECK(pool.stats().inUse == 16384);
+}
+
 TEST_CASE("a memory limit fails an allocation the way a full device does") {
   ocl::Runtime rt("", 1);
   rt.pool().setLimit(10000);

@@ -34,11 +34,12 @@ void BiDAStereo::flows(ocl::Queue& q, const ocl::Tensor& right, ocl::Tensor& for
   }
 }
 
-ocl::Tensor BiDAStereo::forwardPadded(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,
+ocl::Tensor BiDAStereo::forwardPadded(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters,
                                       Trace* trace) const {
   ocl::Tensor flowsForward, flowsBackward;
   if (right.dim(0) > 1) flows(q, right, flowsForward, flowsBackward);
   const ocl::Tensor leftFeatures = fnet_.forward(q, left), rightFeatures = fnet_.forward(q, right);
+  left = right = ocl::Tensor();
   if (trace) {
     trace->leftFeatures = leftFeatures;
     trace->rightFeatures = rightFeatures;
@@ -49,18 +50,18 @@ ocl::Tensor BiDAStereo::forwardPadded(ocl::Queue& q, const ocl::Tensor& left, co
                           trace ? &trace->cascade : nullptr);
 }
 
-ocl::Tensor BiDAStereo::forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,
+ocl::Tensor BiDAStereo::forward(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters,
                                 Trace* trace) const {
   requireVideo(left, right);
   const ops::Padding pad = ops::inputPadderPadding(left.dim(2), left.dim(3), kDivisor);
-  if (pad.none()) return forwardPadded(q, left, right, iters, trace);
+  if (pad.none()) return forwardPadded(q, std::move(left), std::move(right), iters, trace);
   ocl::Runtime& rt = *q.runtime;
   ocl::Tensor lp(rt, ops::paddedShape(left.shape(), pad)), rp(rt, lp.shape());
   ops::pad(q, left, lp, pad);
   ops::pad(q, right, rp, pad);
-  const ocl::Tensor padded = forwardPadded(q, lp, rp, iters, trace);
   ocl::Tensor out(rt, {left.dim(0), 1, left.dim(2), left.dim(3)});
-  ops::unpad(q, padded, out, pad);
+  left = right = ocl::Tensor();
+  ops::unpad(q, forwardPadded(q, std::move(lp), std::move(rp), iters, trace), out, pad);
   return out;
 }
 
@@ -81,7 +82,7 @@ ocl::Tensor BiDAStereo::forwardBatchTest(ocl::Queue& q, const ocl::Tensor& left,
       ops::copy(q, left.items(frames - 1, 1), wl.items(l, 1));
       ops::copy(q, right.items(frames - 1, 1), wr.items(l, 1));
     }
-    const ocl::Tensor disp = forward(q, wl, wr, iters);
+    const ocl::Tensor disp = forward(q, std::move(wl), std::move(wr), iters);
     for (size_t i = 0; i < w.emit.size(); ++i) ops::copy(q, disp.items(w.local[i], 1), out.items(w.emit[i], 1));
   }
   // |x| = ReLU(x) + ReLU(−x): the release returns the disparity's magnitude.

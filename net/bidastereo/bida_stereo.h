@@ -25,7 +25,9 @@ class BiDAStereo {
   BiDAStereo(ocl::Runtime& rt, const ParamScope& scope, int frameChunk = 4);
 
   // One window: left/right (T,3,H,W) RGB 0..255 → (T,1,H,W) signed x (negative = disparity).
-  ocl::Tensor forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters = 20,
+  // The frames are taken by value and released once the features and flows exist, so a
+  // caller that moves them in frees them for the cascade.
+  ocl::Tensor forward(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters = 20,
                       Trace* trace = nullptr) const;
   // The release's forward_batch_test: windows of kernelSize frames (net/windows.h
   // bidastereoWindows), each frame once → (T,1,H,W) POSITIVE disparity.
@@ -39,8 +41,7 @@ class BiDAStereo {
   const Cascade& cascade() const { return cascade_; }
 
  private:
-  ocl::Tensor forwardPadded(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,
-                            Trace* trace) const;
+  ocl::Tensor forwardPadded(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters, Trace* trace) const;
   Fnet fnet_;
   Raft raft_;
   Cascade cascade_;

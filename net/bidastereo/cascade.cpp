@@ -1,7 +1,6 @@
 #include "net/bidastereo/cascade.h"
 
 #include <algorithm>
-#include <optional>
 #include <stdexcept>
 
 #include "net/bidastereo/tfcl.h"
@@ -84,25 +83,25 @@ ocl::Tensor Cascade::forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::
             w4 = static_cast<int>(left.dim(3));
   TFCL tfcl(left, right, flowsForward, flowsBackward);
 
-  std::optional<ScaleState> previous;
-  ocl::Tensor previousUp, output;
+  // What one scale hands the next: its last upsampled disparity and its M. The rest of
+  // a scale's state is gone before the next one is allocated.
+  ocl::Tensor previousUp, previousM, output;
   for (const int factor : kFactors) {
     const int h = h4 / factor, w = w4 / factor;
+    tfcl.setScale(q, factor);
     ScaleState s(rt, frames, h, w);
     s.flowsForward = resizedFlows(q, flowsForward, h, w, factor);
     s.flowsBackward = resizedFlows(q, flowsBackward, h, w, factor);
     initContext(q, s, left, factor);
-    tfcl.setScale(q, factor);
     ops::fill(q, s.disp, 0.f);
-    if (previous) {
+    if (!previousM.empty()) {
       ops::resizeBilinear(q, previousUp, s.disp.channels(0, 1), true, static_cast<float>(h) / previousUp.dim(2));
-      ops::resizeBilinear(q, previous->hiddenState(), s.mhs[s.current], true, 1.f);
+      ops::resizeBilinear(q, previousM, s.mhs[s.current], true, 1.f);
     } else {
       const std::vector<float>& init = update_.encoder().initialHiddenState();
       for (int c = 0; c < kHiddenState; ++c) ops::fill(q, s.mhs[s.current].channels(c, 1), init[c]);
     }
-    previous.reset();
-    previousUp = ocl::Tensor();
+    previousUp = previousM = ocl::Tensor();
 
     const int count = factor > 1 ? iters / 2 : iters;
     for (int itr = 0; itr < count; ++itr) {
@@ -145,7 +144,7 @@ ocl::Tensor Cascade::forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::
       }
       if (last) (factor == 1 ? output : previousUp) = up;
     }
-    previous.emplace(std::move(s));
+    previousM = s.hiddenState();
   }
   return output;
 }

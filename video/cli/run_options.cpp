@@ -133,7 +133,8 @@ void reportRun(const Args& args, const std::string& method, const pipeline::RunR
   std::ostringstream j;
   j << "{\n  \"method\": \"" << method << "\",\n  \"frames\": " << r.frames << ",\n  \"wall_seconds\": " << r.wallMs / 1000
     << ",\n  \"fps\": " << (r.wallMs > 0 ? r.frames * 1000.0 / r.wallMs : 0) << ",\n  \"overlap\": " << r.overlap()
-    << ",\n  \"peak_device_bytes\": " << r.peakDeviceBytes << ",\n  \"peak_host_bytes\": " << ocl::peakHostBytes()
+    << ",\n  \"peak_device_bytes\": " << r.peakDeviceBytes
+    << ",\n  \"peak_device_reserved_bytes\": " << r.peakDeviceReservedBytes << ",\n  \"peak_host_bytes\": " << ocl::peakHostBytes()
     << ",\n  \"stages\": {";
   bool first = true;
   for (const auto& [kind, k] : r.byKind) {

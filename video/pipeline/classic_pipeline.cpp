@@ -66,6 +66,7 @@ class ClassicRunner {
     }
     report.wallMs = sinceStart();
     report.peakDeviceBytes = rt_.pool().stats().peakInUse;
+    report.peakDeviceReservedBytes = rt_.pool().stats().peakReserved;
     return report;
   }
 

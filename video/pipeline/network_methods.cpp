@@ -106,7 +106,7 @@ class BiDAStereoRun : public NetworkMethodRun {
         ops::copyItems(q, w.frames[l].left, left.items(l, 1));
         ops::copyItems(q, w.frames[l].right, right.items(l, 1));
       }
-      return net_->forward(q, left, right, iters_);
+      return net_->forward(q, std::move(left), std::move(right), iters_);
     };
     return s;
   }

@@ -83,6 +83,7 @@ class Runner {
     }
     report.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     report.peakDeviceBytes = rt_.pool().stats().peakInUse;
+    report.peakDeviceReservedBytes = rt_.pool().stats().peakReserved;
     return report;
   }
 

@@ -21,7 +21,8 @@ struct RunReport {
   double busyMs = 0;  // summed over graph nodes
   double overlap() const { return wallMs > 0 ? busyMs / wallMs : 0; }
   std::map<std::string, ocl::KindStats> byKind;
-  size_t peakDeviceBytes = 0;
+  size_t peakDeviceBytes = 0;          // live tensors
+  size_t peakDeviceReservedBytes = 0;  // allocated from the driver: live tensors and the pool's free list
   std::vector<ocl::NodeTiming> nodes;  // every node of every graph, for traces
 
   // Adds one graph's timings; its node times move by the graph's start (ms since the
