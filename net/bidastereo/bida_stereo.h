@@ -20,8 +20,9 @@ class BiDAStereo {
     CascadeProbe cascade;
   };
 
-  // frameChunk: frames per pass of the per-frame parts (fnet, TFCL, motion encoder,
-  // masks); it bounds their temporaries, not the result.
+  // frameChunk: the most frames per pass of the per-frame parts (fnet, TFCL, motion
+  // encoder, masks; fewer for large frames, frame_chunk.h); it bounds their
+  // temporaries, not the result.
   BiDAStereo(ocl::Runtime& rt, const ParamScope& scope, int frameChunk = 4);
 
   // One window: left/right (T,3,H,W) RGB 0..255 → (T,1,H,W) signed x (negative = disparity).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "net/bidastereo/frame_chunk.h"
 #include "net/bidastereo/tfcl.h"
 #include "net/ops/convex_upsample.h"
 #include "net/ops/copy.h"
@@ -44,8 +45,9 @@ Cascade::Cascade(ocl::Runtime& rt, const ParamScope& scope, int frameChunk)
 void Cascade::initContext(ocl::Queue& q, ScaleState& s, const ocl::Tensor& left, int factor) const {
   ocl::Runtime& rt = *q.runtime;
   const ops::PoolParams pool = ops::PoolParams::square(factor, factor);
-  for (int t0 = 0; t0 < s.frames; t0 += chunk_) {
-    const int n = std::min(chunk_, s.frames - t0);
+  const int chunk = frameChunk(chunk_, int64_t(s.h) * s.w);
+  for (int t0 = 0; t0 < s.frames; t0 += chunk) {
+    const int n = std::min(chunk, s.frames - t0);
     for (const auto& [c0, act, dst] : {std::tuple{0, ops::Act::Tanh, s.net()},
                                        std::tuple{kHidden, ops::Act::ReLU, s.inp()}}) {
       ocl::Tensor a(rt, {n, kHidden, left.dim(2), left.dim(3)});
@@ -62,8 +64,9 @@ void Cascade::initContext(ocl::Queue& q, ScaleState& s, const ocl::Tensor& left,
 
 ocl::Tensor Cascade::upsampled(ocl::Queue& q, const ScaleState& s) const {
   ocl::Tensor up(*q.runtime, {s.frames, 1, 4 * s.h, 4 * s.w});
-  for (int t0 = 0; t0 < s.frames; t0 += chunk_) {
-    const int n = std::min(chunk_, s.frames - t0);
+  const int chunk = frameChunk(chunk_, int64_t(s.h) * s.w);
+  for (int t0 = 0; t0 < s.frames; t0 += chunk) {
+    const int n = std::min(chunk, s.frames - t0);
     const ocl::Tensor mask = update_.mask(q, s, t0, n);
     ops::convexUpsample(q, s.disp.items(t0, n).channels(0, 1), mask, up.items(t0, n), 4, 4.f);
   }
@@ -115,8 +118,9 @@ ocl::Tensor Cascade::forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::
         call.mhs = copyOf(q, s.hiddenState());
         call.corr = ocl::Tensor(rt, {frames, kCorr, h, w});
       }
-      for (int t0 = 0; t0 < frames; t0 += chunk_) {
-        const int n = std::min(chunk_, frames - t0);
+      const int chunk = frameChunk(chunk_, int64_t(h) * w);
+      for (int t0 = 0; t0 < frames; t0 += chunk) {
+        const int n = std::min(chunk, frames - t0);
         ocl::Tensor corr(rt, {n, kCorr, h, w});
         tfcl.forward(q, s.disp.items(t0, n), t0, corr, window);
         if (record) ops::copy(q, corr, call.corr.items(t0, n));

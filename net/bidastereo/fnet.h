@@ -8,8 +8,8 @@ namespace bidacl::net {
 // project their skip. Normalises RGB 0..255 to 2·(x/255) − 1 as the release does.
 class Fnet {
  public:
-  // frameChunk: frames encoded together (instance norm is per frame, so this only bounds
-  // the temporaries).
+  // frameChunk: at most this many frames are encoded together, fewer for large frames
+  // (frame_chunk.h); instance norm is per frame, so this only bounds the temporaries.
   Fnet(ocl::Runtime& rt, const ParamScope& scope, int frameChunk = 4);
   // images (T,3,H,W) RGB 0..255, H and W divisible by 4 → (T,256,H/4,W/4).
   ocl::Tensor forward(ocl::Queue& q, const ocl::Tensor& images) const;
