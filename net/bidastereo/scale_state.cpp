@@ -7,7 +7,7 @@ ScaleState::ScaleState(ocl::Runtime& rt, int frames_, int h_, int w_)
       h(h_),
       w(w_),
       gru(rt, {1, kGruChannels, frames_, h_, w_}),
-      scratch(rt, {1, 2 * kHidden, frames_, h_, w_}),
+      zPart(rt, {1, kZPart, frames_, h_, w_}),
       delta(rt, {1, 2, frames_, h_, w_}),
       disp(rt, {frames_, 2, h_, w_}),
       mhs{ocl::Tensor(rt, {frames_, kHiddenState, h_, w_}), ocl::Tensor(rt, {frames_, kHiddenState, h_, w_})} {

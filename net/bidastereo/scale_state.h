@@ -3,16 +3,20 @@
 
 namespace bidacl::net {
 
-// Channel layout of the GRU's input tensor (1, kGruChannels, T, h, w): the hidden state
-// net, then x = concat(inp, motion features), then room for r·net, so that
-// SKSepConvGRU3D's concat(net, x) and concat(x, r·net) are contiguous channel views
-// and nothing is copied to build them.
+// Channel layout of the GRU tensor (1, kGruChannels, T, h, w): the hidden state net,
+// then x = concat(inp, motion features), then room for r·net, then for q, so that
+// SKSepConvGRU3D's concat(net, x) and concat(x, r·net) are contiguous channel views and
+// nothing is copied to build them. The gates live in the last two slots too (z where
+// r·net was once q is computed), and after the GRU those 256 channels hold the flow
+// head's hidden layer, so the update needs no other full-size scratch.
 constexpr int kHidden = 128;   // net, inp
 constexpr int kMotion = 128;   // 126 motion features + the disparity-flow
 constexpr int kGruInp = kHidden;
 constexpr int kGruMotion = kHidden * 2;
-constexpr int kGruGated = kHidden * 3;
-constexpr int kGruChannels = kHidden * 4;
+constexpr int kGruGated = kHidden * 3;  // r·net, then z
+constexpr int kGruQ = kHidden * 4;      // the large gates' hidden layer, then q
+constexpr int kGruChannels = kHidden * 5;
+constexpr int kZPart = 32;  // output channels of step 1's z gate computed at a time
 constexpr int kHiddenState = 48;  // the motion hidden state M of MultiMotionEncoder
 constexpr int kCorr = 27;         // TFCL: 3 right maps × 9 taps
 
@@ -23,8 +27,8 @@ struct ScaleState {
   ScaleState(ocl::Runtime& rt, int frames, int h, int w);
 
   int frames, h, w;
-  ocl::Tensor gru;      // (1, 512, T, h, w), layout above
-  ocl::Tensor scratch;  // (1, 256, T, h, w): GRU gates, then the flow head's hidden layer
+  ocl::Tensor gru;      // (1, 640, T, h, w), layout above
+  ocl::Tensor zPart;    // (1, kZPart, T, h, w): a part of step 1's z gate
   ocl::Tensor delta;    // (1, 2, T, h, w): the flow head's output
   ocl::Tensor disp;     // (T, 2, h, w): disparity-flow; channel 1 (y) stays 0
   ocl::Tensor mhs[2];   // (T, 48, h, w): M read by this iteration, M it writes
@@ -33,6 +37,7 @@ struct ScaleState {
 
   ocl::Tensor net() const { return gru.channels(0, kHidden); }
   ocl::Tensor inp() const { return gru.channels(kGruInp, kHidden); }
+  ocl::Tensor flowHeadHidden() const { return gru.channels(kGruGated, 2 * kHidden); }
   const ocl::Tensor& hiddenState() const { return mhs[current]; }
   const ocl::Tensor& nextHiddenState() const { return mhs[1 - current]; }
 };

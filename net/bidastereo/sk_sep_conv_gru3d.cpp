@@ -30,24 +30,35 @@ ref::HostTensor xFirst(const ref::HostTensor& w) {
   return r;
 }
 
+// Output channels [o0, o0+n) of a weight (O, …) or a bias (O).
+ref::HostTensor outputChannels(const ref::HostTensor& t, int64_t o0, int64_t n) {
+  const int64_t per = t.count() / t.dim(0);
+  ocl::Shape shape = t.shape;
+  shape[0] = n;
+  return {shape, std::vector<float>(t.data.begin() + o0 * per, t.data.begin() + (o0 + n) * per)};
+}
+
 }  // namespace
 
 SKSepConvGRU3D::Gate SKSepConvGRU3D::gate(ocl::Runtime& rt, const ParamScope& scope, const std::string& name,
-                                          int kernelTaps, int axis, bool large) {
+                                          int kernelTaps, int axis, bool large, int part) {
   if (!large) {
     const ParamScope s = scope.sub(name);
     return {ops::Conv3d(rt, s.get("weight", kernel(kHidden, kIn, kernelTaps, axis)), s.get("bias", {kHidden})), {}};
   }
   const ParamScope a = scope.sub(name + ".0"), b = scope.sub(name + ".2");
-  return {ops::Conv3d(rt, a.get("weight", kernel(kHidden, kIn, kLargeTaps, axis)), a.get("bias", {kHidden})),
-          ops::Conv3d(rt, b.get("weight", kernel(kHidden, kHidden, kTaps, axis)), b.get("bias", {kHidden}))};
+  Gate g{ops::Conv3d(rt, a.get("weight", kernel(kHidden, kIn, kLargeTaps, axis)), a.get("bias", {kHidden})), {}};
+  const ref::HostTensor w = b.get("weight", kernel(kHidden, kHidden, kTaps, axis)), bias = b.get("bias", {kHidden});
+  for (int o0 = 0; o0 < kHidden; o0 += part)
+    g.second.emplace_back(rt, outputChannels(w, o0, part), outputChannels(bias, o0, part));
+  return g;
 }
 
 SKSepConvGRU3D::Step SKSepConvGRU3D::step(ocl::Runtime& rt, const ParamScope& scope, int index, int axis) {
   const std::string i = std::to_string(index);
   const bool large = index == 1;
-  Gate z = gate(rt, scope, "convz" + i, kTaps, axis, large);
-  Gate r = gate(rt, scope, "convr" + i, kTaps, axis, large);
+  Gate z = gate(rt, scope, "convz" + i, kTaps, axis, large, kZPart);
+  Gate r = gate(rt, scope, "convr" + i, kTaps, axis, large, kHidden);
   const ParamScope qs = scope.sub("convq" + i);
   ops::Conv3d qc(rt, xFirst(qs.get("weight", kernel(kHidden, kIn, kTaps, axis))), qs.get("bias", {kHidden}));
   return {std::move(z), std::move(r), std::move(qc)};
@@ -59,26 +70,29 @@ SKSepConvGRU3D::SKSepConvGRU3D(ocl::Runtime& rt, const ParamScope& scope) {
   steps_.push_back(step(rt, scope, 3, 0));
 }
 
-void SKSepConvGRU3D::forward(ocl::Queue& q, const Gate& g, const ocl::Tensor& hx, const ocl::Tensor& hidden,
-                             const ocl::Tensor& out) const {
-  if (!g.second) {
-    g.first.forward(q, hx, out, ops::Act::Sigmoid);
-    return;
-  }
-  g.first.forward(q, hx, hidden, ops::Act::GELU);
-  g.second->forward(q, hidden, out, ops::Act::Sigmoid);
-}
-
-void SKSepConvGRU3D::forward(ocl::Queue& q, const ocl::Tensor& gru, const ocl::Tensor& scratch) const {
+void SKSepConvGRU3D::forward(ocl::Queue& q, const ocl::Tensor& gru, const ocl::Tensor& zPart) const {
   const ocl::Tensor h = gru.channels(0, kHidden), hx = gru.channels(0, kIn), xr = gru.channels(kGruInp, kIn);
-  const ocl::Tensor rh = gru.channels(kGruGated, kHidden);
-  const ocl::Tensor tmp = scratch.channels(0, kHidden), z = scratch.channels(kHidden, kHidden);
+  const ocl::Tensor gated = gru.channels(kGruGated, kHidden), qs = gru.channels(kGruQ, kHidden);
   for (const Step& s : steps_) {
-    forward(q, s.z, hx, tmp, z);
-    forward(q, s.r, hx, tmp, rh);
-    ops::mul(q, rh, h, rh);
-    s.q.forward(q, xr, tmp, ops::Act::Tanh);
-    ops::gruCombine(q, h, z, tmp);
+    if (s.r.second.empty()) {
+      s.r.first.forward(q, hx, gated, ops::Act::Sigmoid);
+    } else {
+      s.r.first.forward(q, hx, qs, ops::Act::GELU);
+      s.r.second.front().forward(q, qs, gated, ops::Act::Sigmoid);
+    }
+    ops::mul(q, gated, h, gated);
+    s.q.forward(q, xr, qs, ops::Act::Tanh);
+    if (s.z.second.empty()) {
+      s.z.first.forward(q, hx, gated, ops::Act::Sigmoid);
+      ops::gruCombine(q, h, gated, qs);
+      continue;
+    }
+    s.z.first.forward(q, hx, gated, ops::Act::GELU);
+    for (size_t p = 0; p < s.z.second.size(); ++p) {
+      const int c0 = static_cast<int>(p) * kZPart;
+      s.z.second[p].forward(q, gated, zPart, ops::Act::Sigmoid);
+      ops::gruCombine(q, h.channels(c0, kZPart), zPart, qs.channels(c0, kZPart));
+    }
   }
 }
 

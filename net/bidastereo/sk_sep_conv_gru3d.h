@@ -1,5 +1,4 @@
 #pragma once
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,24 +17,30 @@ class SKSepConvGRU3D {
  public:
   SKSepConvGRU3D(ocl::Runtime& rt, const ParamScope& scope);
 
-  // gru (1,512,T,h,w) in the layout of scale_state.h: h is updated in place, x is read,
-  // the last 128 channels are overwritten (r·h). scratch (1,256,T,h,w) is overwritten.
-  void forward(ocl::Queue& q, const ocl::Tensor& gru, const ocl::Tensor& scratch) const;
+  // gru (1,640,T,h,w) in the layout of scale_state.h: h is updated in place, x is read,
+  // the last 256 channels are overwritten. zPart (1,kZPart,T,h,w) is overwritten.
+  //
+  // Per step: r into the r·h slot, r·h, q into the q slot; then z, which needs the old h
+  // only, into the r·h slot (free once q exists), and h = (1−z)·h + z·q. Step 1's z has
+  // a GELU hidden layer that takes the r·h slot itself, so its second conv runs kZPart
+  // output channels at a time, each part combined into h at once: h's channels are read
+  // by nothing left in the step.
+  void forward(ocl::Queue& q, const ocl::Tensor& gru, const ocl::Tensor& zPart) const;
 
  private:
   struct Gate {
     ops::Conv3d first;
-    std::optional<ops::Conv3d> second;  // after a GELU, in the large-kernel gates
+    // After a GELU, in the large-kernel gates: the whole conv (r), or its kZPart-channel
+    // slices of output channels (z).
+    std::vector<ops::Conv3d> second;
   };
   struct Step {
     Gate z, r;
     ops::Conv3d q;  // input channels reordered to the (x, r·h) of the GRU tensor
   };
   static Gate gate(ocl::Runtime& rt, const ParamScope& scope, const std::string& name, int kernel, int axis,
-                   bool large);
+                   bool large, int part);
   static Step step(ocl::Runtime& rt, const ParamScope& scope, int index, int axis);
-  void forward(ocl::Queue& q, const Gate& g, const ocl::Tensor& hx, const ocl::Tensor& hidden,
-               const ocl::Tensor& out) const;
   std::vector<Step> steps_;
 };
 

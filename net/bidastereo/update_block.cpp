@@ -38,8 +38,8 @@ void UpdateBlock::motion(ocl::Queue& q, ScaleState& s, const ocl::Tensor& corr, 
 }
 
 void UpdateBlock::update(ocl::Queue& q, ScaleState& s) const {
-  gru_.forward(q, s.gru, s.scratch);
-  flowHead_.forward(q, s.net(), s.scratch, s.delta);
+  gru_.forward(q, s.gru, s.zPart);
+  flowHead_.forward(q, s.net(), s.flowHeadHidden(), s.delta);
   const ocl::Tensor dx = s.disp.channels(0, 1);
   ocl::Tensor delta(*q.runtime, {s.frames, 1, s.h, s.w});
   ops::transposeNC(q, s.delta.channels(0, 1).reshaped({1, s.frames, s.h, s.w}), delta);
