@@ -209,6 +209,10 @@ TEST_CASE("bidastereo: BiDAStereo.forward_batch_test over windows with the appen
   pipeline::RunReport report;
   const auto ours = runMethod("bidastereo", deterministic(iters), source, K, &report);
   CHECK(report.byKind.at("bidastereo").count == 2);  // the third window would keep only the copy
+  // Each frame's features and each pair's flows are one node, shared by the windows; the
+  // appended copy reuses frame 4's features, and its pair joins frame 4 with itself.
+  CHECK(report.byKind.at("fnet").count == T);
+  CHECK(report.byKind.at("raft").count == T);
   const auto net = deterministicNetwork<net::BiDAStereo>();
   const auto reference =
       net->forwardBatchTest(rt.queue(0), video(source, true), video(source, false), iters, K).download(rt.queue(0));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "net/ops/copy.h"
 #include "net/ops/elementwise.h"
 #include "net/ops/pad.h"
 #include "net/ops/resize.h"
@@ -22,20 +23,55 @@ void requireVideo(const ocl::Tensor& left, const ocl::Tensor& right) {
 BiDAStereo::BiDAStereo(ocl::Runtime& rt, const ParamScope& scope, int frameChunk)
     : fnet_(rt, scope.sub("fnet"), frameChunk), raft_(rt, scope.sub("raft.model")), cascade_(rt, scope, frameChunk) {}
 
+void BiDAStereo::pairFlows(ocl::Queue& q, const ocl::Tensor& a, const ocl::Tensor& b, const ocl::Tensor& forward,
+                           const ocl::Tensor& backward) const {
+  ops::resizeBilinear(q, raft_.forward(q, a, b, kRaftIters), backward, true, 0.25f);
+  ops::resizeBilinear(q, raft_.forward(q, b, a, kRaftIters), forward, true, 0.25f);
+}
+
 void BiDAStereo::flows(ocl::Queue& q, const ocl::Tensor& right, ocl::Tensor& forward, ocl::Tensor& backward) const {
   ocl::Runtime& rt = *q.runtime;
   const int64_t pairs = right.dim(0) - 1, h4 = right.dim(2) / 4, w4 = right.dim(3) / 4;
   forward = ocl::Tensor(rt, {pairs, 2, h4, w4});
   backward = ocl::Tensor(rt, {pairs, 2, h4, w4});
-  for (int64_t i = 0; i < pairs; ++i) {
-    const ocl::Tensor a = right.items(i, 1), b = right.items(i + 1, 1);
-    ops::resizeBilinear(q, raft_.forward(q, a, b, kRaftIters), backward.items(i, 1), true, 0.25f);
-    ops::resizeBilinear(q, raft_.forward(q, b, a, kRaftIters), forward.items(i, 1), true, 0.25f);
-  }
+  for (int64_t i = 0; i < pairs; ++i)
+    pairFlows(q, right.items(i, 1), right.items(i + 1, 1), forward.items(i, 1), backward.items(i, 1));
 }
 
-ocl::Tensor BiDAStereo::forwardPadded(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters,
-                                      Trace* trace) const {
+ocl::Tensor BiDAStereo::padded(ocl::Queue& q, const ocl::Tensor& images) const {
+  const ops::Padding pad = ops::inputPadderPadding(images.dim(2), images.dim(3), kDivisor);
+  if (pad.none()) return images;
+  ocl::Tensor out(*q.runtime, ops::paddedShape(images.shape(), pad));
+  ops::pad(q, images, out, pad);
+  return out;
+}
+
+ocl::Tensor BiDAStereo::frameFeatures(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right) const {
+  requireVideo(left, right);
+  const ocl::Tensor l = padded(q, left), r = padded(q, right);
+  ocl::Tensor both(*q.runtime, {2, 3, l.dim(2), l.dim(3)});
+  ops::copy(q, l, both.items(0, 1));
+  ops::copy(q, r, both.items(1, 1));
+  return fnet_.forward(q, both);
+}
+
+ocl::Tensor BiDAStereo::refine(ocl::Queue& q, const FrameFeatures& left, const FrameFeatures& right,
+                               const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters,
+                               int64_t height, int64_t width, CascadeProbe* probe) const {
+  ocl::Tensor out = cascade_.forward(q, left, right, flowsForward, flowsBackward, iters, probe);
+  const ops::Padding pad = ops::inputPadderPadding(height, width, kDivisor);
+  if (pad.none()) return out;
+  ocl::Tensor cropped(*q.runtime, {out.dim(0), 1, height, width});
+  ops::unpad(q, out, cropped, pad);
+  return cropped;
+}
+
+ocl::Tensor BiDAStereo::forward(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters,
+                                Trace* trace) const {
+  requireVideo(left, right);
+  const int64_t height = left.dim(2), width = left.dim(3);
+  left = padded(q, left);
+  right = padded(q, right);
   ocl::Tensor flowsForward, flowsBackward;
   if (right.dim(0) > 1) flows(q, right, flowsForward, flowsBackward);
   const ocl::Tensor leftFeatures = fnet_.forward(q, left), rightFeatures = fnet_.forward(q, right);
@@ -46,23 +82,8 @@ ocl::Tensor BiDAStereo::forwardPadded(ocl::Queue& q, ocl::Tensor left, ocl::Tens
     trace->flowsForward = flowsForward;
     trace->flowsBackward = flowsBackward;
   }
-  return cascade_.forward(q, leftFeatures, rightFeatures, flowsForward, flowsBackward, iters,
-                          trace ? &trace->cascade : nullptr);
-}
-
-ocl::Tensor BiDAStereo::forward(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters,
-                                Trace* trace) const {
-  requireVideo(left, right);
-  const ops::Padding pad = ops::inputPadderPadding(left.dim(2), left.dim(3), kDivisor);
-  if (pad.none()) return forwardPadded(q, std::move(left), std::move(right), iters, trace);
-  ocl::Runtime& rt = *q.runtime;
-  ocl::Tensor lp(rt, ops::paddedShape(left.shape(), pad)), rp(rt, lp.shape());
-  ops::pad(q, left, lp, pad);
-  ops::pad(q, right, rp, pad);
-  ocl::Tensor out(rt, {left.dim(0), 1, left.dim(2), left.dim(3)});
-  left = right = ocl::Tensor();
-  ops::unpad(q, forwardPadded(q, std::move(lp), std::move(rp), iters, trace), out, pad);
-  return out;
+  return refine(q, leftFeatures, rightFeatures, flowsForward, flowsBackward, iters, height, width,
+                trace ? &trace->cascade : nullptr);
 }
 
 ocl::Tensor BiDAStereo::forwardBatchTest(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,

@@ -35,6 +35,21 @@ class BiDAStereo {
   ocl::Tensor forwardBatchTest(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters = 20,
                                int kernelSize = 20) const;
 
+  // forward's parts, for callers that compute frames and pairs separately (the
+  // executor's nodes). Images are padded to /32 first (`padded`), the result is cropped
+  // back (`refine`); every part gives what forward computes.
+  ocl::Tensor padded(ocl::Queue& q, const ocl::Tensor& images) const;
+  // One frame's (1,3,H,W) left and right images → (2,256,Hp/4,Wp/4): left, right features.
+  ocl::Tensor frameFeatures(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right) const;
+  // RAFT between two padded (1,3,Hp,Wp) right frames a, b at 1/4 (×0.25), into (1,2,Hp/4,Wp/4):
+  // forward = flow(b → a), backward = flow(a → b).
+  void pairFlows(ocl::Queue& q, const ocl::Tensor& a, const ocl::Tensor& b, const ocl::Tensor& forward,
+                 const ocl::Tensor& backward) const;
+  // The cascade on a window's features and flows (as `flows`), cropped to H×W → (T,1,H,W) signed.
+  ocl::Tensor refine(ocl::Queue& q, const FrameFeatures& left, const FrameFeatures& right,
+                     const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters, int64_t height,
+                     int64_t width, CascadeProbe* probe = nullptr) const;
+
   const Fnet& fnet() const { return fnet_; }
   // RAFT flows between consecutive frames of `right` (T ≥ 2, padded), resized to 1/4
   // (×0.25): forward[i] = flow(i+1 → i), backward[i] = flow(i → i+1).
@@ -42,7 +57,6 @@ class BiDAStereo {
   const Cascade& cascade() const { return cascade_; }
 
  private:
-  ocl::Tensor forwardPadded(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters, Trace* trace) const;
   Fnet fnet_;
   Raft raft_;
   Cascade cascade_;

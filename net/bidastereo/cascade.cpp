@@ -42,7 +42,7 @@ Cascade::Cascade(ocl::Runtime& rt, const ParamScope& scope, int frameChunk)
   if (frameChunk < 1) throw std::invalid_argument("Cascade: frameChunk must be at least 1");
 }
 
-void Cascade::initContext(ocl::Queue& q, ScaleState& s, const ocl::Tensor& left, int factor) const {
+void Cascade::initContext(ocl::Queue& q, ScaleState& s, const FrameFeatures& left, int factor) const {
   ocl::Runtime& rt = *q.runtime;
   const ops::PoolParams pool = ops::PoolParams::square(factor, factor);
   const int chunk = frameChunk(chunk_, int64_t(s.h) * s.w);
@@ -50,8 +50,8 @@ void Cascade::initContext(ocl::Queue& q, ScaleState& s, const ocl::Tensor& left,
     const int n = std::min(chunk, s.frames - t0);
     for (const auto& [c0, act, dst] : {std::tuple{0, ops::Act::Tanh, s.net()},
                                        std::tuple{kHidden, ops::Act::ReLU, s.inp()}}) {
-      ocl::Tensor a(rt, {n, kHidden, left.dim(2), left.dim(3)});
-      ops::activation(q, left.items(t0, n).channels(c0, kHidden), a, act);
+      ocl::Tensor a(rt, {n, kHidden, left.height(), left.width()});
+      ops::activation(q, left.range(q, t0, n).channels(c0, kHidden), a, act);
       if (factor > 1) {
         ocl::Tensor p(rt, ops::avgPoolShape(a.shape(), pool));
         ops::avgPool(q, a, p, pool);
@@ -73,17 +73,16 @@ ocl::Tensor Cascade::upsampled(ocl::Queue& q, const ScaleState& s) const {
   return up;
 }
 
-ocl::Tensor Cascade::forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right,
+ocl::Tensor Cascade::forward(ocl::Queue& q, const FrameFeatures& left, const FrameFeatures& right,
                              const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters,
                              CascadeProbe* probe) const {
   ocl::Runtime& rt = *q.runtime;
-  if (left.rank() != 4 || left.dim(1) != 256 || left.dim(2) % 8 || left.dim(3) % 8)
-    throw std::invalid_argument("BiDAStereo cascade: features must be (T,256,h,w) with h, w divisible by 8, got " +
-                                ocl::shapeString(left.shape()));
+  if (left.channels() != 256 || left.height() % 8 || left.width() % 8)
+    throw std::invalid_argument("BiDAStereo cascade: features must be (256,h,w) per frame with h, w divisible by 8, got " +
+                                ocl::shapeString({left.channels(), left.height(), left.width()}));
   if (iters < 2) throw std::invalid_argument("BiDAStereo cascade: needs at least 2 iterations, got " +
                                              std::to_string(iters));
-  const int frames = static_cast<int>(left.dim(0)), h4 = static_cast<int>(left.dim(2)),
-            w4 = static_cast<int>(left.dim(3));
+  const int frames = left.frames(), h4 = static_cast<int>(left.height()), w4 = static_cast<int>(left.width());
   TFCL tfcl(left, right, flowsForward, flowsBackward);
 
   // What one scale hands the next: its last upsampled disparity and its M. The rest of

@@ -1,6 +1,7 @@
 #pragma once
 #include <vector>
 
+#include "net/bidastereo/frame_features.h"
 #include "net/bidastereo/update_block.h"
 
 namespace bidacl::net {
@@ -27,17 +28,17 @@ class Cascade {
  public:
   Cascade(ocl::Runtime& rt, const ParamScope& scope, int frameChunk = 4);
 
-  // left, right (T,256,H/4,W/4) fnet features, H/4 and W/4 divisible by 8; flows
-  // (T−1,2,H/4,W/4) in 1/4-resolution pixels (empty when T = 1). Returns (T,1,H,W), the
-  // signed x disparity-flow (negative = disparity) after the last iteration.
-  ocl::Tensor forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right,
+  // left, right: T frames of (256,H/4,W/4) fnet features, H/4 and W/4 divisible by 8;
+  // flows (T−1,2,H/4,W/4) in 1/4-resolution pixels (empty when T = 1). Returns (T,1,H,W),
+  // the signed x disparity-flow (negative = disparity) after the last iteration.
+  ocl::Tensor forward(ocl::Queue& q, const FrameFeatures& left, const FrameFeatures& right,
                       const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters,
                       CascadeProbe* probe = nullptr) const;
 
   const UpdateBlock& updateBlock() const { return update_; }
 
  private:
-  void initContext(ocl::Queue& q, ScaleState& s, const ocl::Tensor& left, int factor) const;
+  void initContext(ocl::Queue& q, ScaleState& s, const FrameFeatures& left, int factor) const;
   // The ×4 convex upsampling of disp.x with the current masks: (T,1,4h,4w).
   ocl::Tensor upsampled(ocl::Queue& q, const ScaleState& s) const;
   UpdateBlock update_;

@@ -1,5 +1,6 @@
 #pragma once
 #include "cl/runtime.h"
+#include "net/bidastereo/frame_features.h"
 #include "net/ops/correlation.h"
 
 namespace bidacl::net {
@@ -14,9 +15,9 @@ namespace bidacl::net {
 // only the left and right features are kept for the whole window.
 class TFCL {
  public:
-  // left, right (T,256,h4,w4) features at 1/4; flows (T−1,2,h4,w4) at 1/4 (empty when T = 1).
-  TFCL(const ocl::Tensor& left, const ocl::Tensor& right, const ocl::Tensor& flowsForward,
-       const ocl::Tensor& flowsBackward);
+  // left, right: T frames of (256,h4,w4) features at 1/4; flows (T−1,2,h4,w4) at 1/4
+  // (empty when T = 1).
+  TFCL(FrameFeatures left, FrameFeatures right, const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward);
 
   // Selects the scale 1/(4·factor), factor 1, 2 or 4: pools the left and right features.
   void setScale(ocl::Queue& q, int factor);
@@ -27,8 +28,11 @@ class TFCL {
   // The right features aligned from a neighbour for frames [t0, t0+n), at the scale.
   ocl::Tensor aligned(ocl::Queue& q, int t0, int n, bool fromPrevious) const;
   ocl::Tensor pooled(ocl::Queue& q, const ocl::Tensor& x) const;
-  ocl::Tensor left4_, right4_, forward4_, backward4_;
-  ocl::Tensor left_, right_;  // at the scale
+  // All frames pooled to the scale (the features themselves at 1/4).
+  FrameFeatures pooled(ocl::Queue& q, const FrameFeatures& x) const;
+  FrameFeatures left4_, right4_;
+  ocl::Tensor forward4_, backward4_;
+  FrameFeatures left_, right_;  // at the scale
   int factor_ = 1;
 };
 

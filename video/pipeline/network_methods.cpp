@@ -97,16 +97,36 @@ class BiDAStereoRun : public NetworkMethodRun {
   NetworkStages stages(int frames, int height, int width, int window) const override {
     NetworkStages s;
     s.windowKind = "bidastereo";
+    s.featuresKind = "fnet";
+    s.pairKind = "raft";
     s.emitAbsolute = true;
     s.plan = net::bidastereoWindows(frames, window == 0 ? std::max(frames, 2) : window);
+    s.features = [this](ocl::Queue& q, const FrameTensors& f) { return net_->frameFeatures(q, f.left, f.right); };
+    s.pair = [this](ocl::Queue& q, const FrameTensors& a, const FrameTensors& b) {
+      const ocl::Tensor ra = net_->padded(q, a.right), rb = net_->padded(q, b.right);
+      PairTensors p{ocl::Tensor(rt_, {1, 2, ra.dim(2) / 4, ra.dim(3) / 4}), {}};
+      p.backward = ocl::Tensor(rt_, p.forward.shape());
+      net_->pairFlows(q, ra, rb, p.forward, p.backward);
+      return p;
+    };
     s.window = [this, height, width](ocl::Queue& q, const WindowTensors& w) {
-      const int L = static_cast<int>(w.frames.size());
-      ocl::Tensor left(rt_, {L, 3, height, width}), right(rt_, {L, 3, height, width});
-      for (int l = 0; l < L; ++l) {
-        ops::copyItems(q, w.frames[l].left, left.items(l, 1));
-        ops::copyItems(q, w.frames[l].right, right.items(l, 1));
+      std::vector<ocl::Tensor> left, right;
+      for (const FrameTensors& f : w.frames) {
+        left.push_back(f.features.items(0, 1));
+        right.push_back(f.features.items(1, 1));
       }
-      return net_->forward(q, std::move(left), std::move(right), iters_);
+      ocl::Tensor forward, backward;
+      if (!w.pairs.empty()) {
+        const ocl::Shape& p = w.pairs.front().forward.shape();
+        forward = ocl::Tensor(rt_, {static_cast<int64_t>(w.pairs.size()), 2, p[2], p[3]});
+        backward = ocl::Tensor(rt_, forward.shape());
+        for (size_t i = 0; i < w.pairs.size(); ++i) {
+          ops::copy(q, w.pairs[i].forward, forward.items(static_cast<int64_t>(i), 1));
+          ops::copy(q, w.pairs[i].backward, backward.items(static_cast<int64_t>(i), 1));
+        }
+      }
+      return net_->refine(q, net::FrameFeatures(std::move(left)), net::FrameFeatures(std::move(right)), forward,
+                          backward, iters_, height, width);
     };
     return s;
   }

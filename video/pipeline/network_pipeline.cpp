@@ -7,6 +7,7 @@
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 namespace bidacl::pipeline {
 namespace {
@@ -125,25 +126,27 @@ class Runner {
           cache_.lefts[f] = std::make_shared<ref::HostTensor>(std::move(frame.left));
         }
       });
-      if (stages_.frame)
-        g.addDevice(stages_.frameKind + " " + std::to_string(f), stages_.frameKind, queue(), {readNode[f]},
-                    [this, slot](ocl::Queue& q, const ocl::Events& wait) {
-                      waitFor(q, wait);
-                      slot->disparity = stages_.frame(q, *slot);
-                      return ::cl::Event();
-                    });
+      for (const auto& [kind, stage, result] : {std::tuple{&stages_.frameKind, &stages_.frame, &FrameTensors::disparity},
+                                                {&stages_.featuresKind, &stages_.features, &FrameTensors::features}})
+        if (*stage)
+          g.addDevice(*kind + " " + std::to_string(f), *kind, queue(), {readNode[f]},
+                      [slot, stage = stage, result = result](ocl::Queue& q, const ocl::Events& wait) {
+                        waitFor(q, wait);
+                        (*slot).*result = (*stage)(q, *slot);
+                        return ::cl::Event();
+                      });
     }
     if (!stages_.pair) return;
     for (int l = 0; l + 1 < win.length; ++l) {
       const int f = win.start + l;
-      if (f + 1 >= frames_) throw std::logic_error("a window with a pair stage reaches past the last frame");
+      if (f >= frames_) throw std::logic_error("a window with a pair stage reaches two frames past the last");
       if (cache_.pairs.count(f)) continue;
       auto slot = std::make_shared<PairTensors>();
       cache_.pairs[f] = slot;
       std::vector<int> deps;
-      for (int k : {f, f + 1})
+      for (int k : {f, frameOf(f + 1)})
         if (readNode.count(k)) deps.push_back(readNode[k]);
-      auto first = cache_.frames.at(f), second = cache_.frames.at(f + 1);
+      auto first = cache_.frames.at(f), second = cache_.frames.at(frameOf(f + 1));
       const int node = g.addDevice(stages_.pairKind + " " + std::to_string(f), stages_.pairKind, queue(), deps,
                                    [this, slot, first, second](ocl::Queue& q, const ocl::Events& wait) {
                                      waitFor(q, wait);

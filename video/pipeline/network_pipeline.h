@@ -20,10 +20,10 @@ struct LoadedFrame {
 // video decoder serialises its reads; one that runs SGBM need not).
 using FrameLoader = std::function<LoadedFrame(int frame)>;
 
-// The device side of a frame: (1, 3, H, W) images and the frame's (1, 1, H, W)
-// NEGATIVE disparity once the per-frame stage has run.
+// The device side of a frame: (1, 3, H, W) images, the frame's (1, 1, H, W) NEGATIVE
+// disparity once the per-frame stage has run, and what the features stage made of it.
 struct FrameTensors {
-  ocl::Tensor left, right, disparity;
+  ocl::Tensor left, right, disparity, features;
 };
 // Flows of the pair of frames (f, f+1), in SPEC §1's directions: forward = flow(f+1 → f),
 // backward = flow(f → f+1), each (1, 2, h, w) at whatever size the temporal stage wants.
@@ -41,7 +41,7 @@ struct WindowTensors {
 // the queue it is given (its inputs are complete by then) and returns device tensors.
 struct NetworkStages {
   // The node kinds the summary and the trace report ("raftstereo", "searaft", …).
-  std::string frameKind = "stereo", pairKind = "flow", windowKind = "temporal";
+  std::string frameKind = "stereo", featuresKind = "features", pairKind = "flow", windowKind = "temporal";
   // Emit |d| instead of −d: BiDAStereo's forward_batch_test returns the absolute value of
   // its signed output, where the other methods' disparity is the negated x-flow.
   bool emitAbsolute = false;
@@ -51,6 +51,9 @@ struct NetworkStages {
   // Per frame (e.g. RAFT-Stereo): the frame's NEGATIVE disparity (1, 1, H, W). Unset:
   // the loader's disparity is the frame's.
   std::function<ocl::Tensor(ocl::Queue&, const FrameTensors&)> frame;
+  // Per frame, for a window stage that reads more of a frame than its images (BiDAStereo:
+  // its fnet features), kept in FrameTensors::features; unset when there is none.
+  std::function<ocl::Tensor(ocl::Queue&, const FrameTensors&)> features;
   // Per pair of consecutive frames (optical flow), unset when there are no pairs.
   std::function<PairTensors(ocl::Queue&, const FrameTensors& first, const FrameTensors& second)> pair;
   // Per window (the temporal stage): the NEGATIVE disparities (L, 1, H, W) of a window's
@@ -59,7 +62,8 @@ struct NetworkStages {
   // The windows the temporal stage runs over (net::stabilizerWindows, …). Frames of
   // windows that do not run, and every frame without a window stage, are emitted from
   // their per-frame disparity. A window may reach past the last frame (BiDAStereo's
-  // appended copy): those frames repeat the last one.
+  // appended copy): those frames repeat the last one, and the pair ending there joins
+  // the last frame with itself.
   net::WindowPlan plan;
 };
 
