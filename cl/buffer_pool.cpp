@@ -60,10 +60,10 @@ std::shared_ptr<DeviceBuffer> BufferPool::acquire(size_t bytes) {
     return b;
   }
   // A miss means the sizes in demand have changed (a new scale, window or image size).
-  // Free buffers beyond half the bytes in use are then unlikely to be asked for soon,
+  // Free buffers beyond a quarter of the bytes in use are then unlikely to be asked for soon,
   // and on host-memory devices (PoCL) they are process memory: the largest go back.
   std::vector<::cl::Buffer> evicted;
-  while (!free_.empty() && stats_.reserved - stats_.inUse > stats_.inUse / 2) {
+  while (!free_.empty() && stats_.reserved - stats_.inUse > stats_.inUse / 4) {
     const auto largest = std::prev(free_.end());
     stats_.reserved -= largest->first;
     evicted.push_back(std::move(largest->second.first));

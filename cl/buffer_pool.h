@@ -53,9 +53,9 @@ class BufferPool {
   BufferPool(::cl::Context context, std::string device);
   ~BufferPool();
   // Sizes are rounded up to 256 bytes; a free buffer of the same rounded size is reused.
-  // A miss first returns free buffers, largest first, while they exceed half the bytes
-  // in use, so what the driver holds stays within 1.5 times the live bytes (plus the
-  // new buffer).
+  // A miss first returns free buffers, largest first, while they exceed a quarter of the
+  // bytes in use, so what the driver holds stays within 1.25 times the live bytes (plus
+  // the new buffer).
   std::shared_ptr<DeviceBuffer> acquire(size_t bytes);
   // Frees every buffer on the free list (the driver's memory goes back).
   void trim();

@@ -123,7 +123,7 @@ TEST_CASE("the buffer pool reuses freed allocations and tracks the peak") {
   CHECK(pool.stats().reserved == 0);
 }
 
-TEST_CASE("a pool miss returns free buffers beyond half the bytes in use, largest first") {
+TEST_CASE("a pool miss returns free buffers beyond a quarter of the bytes in use, largest first") {
   ocl::Runtime rt("", 1);
   auto& pool = rt.pool();
   const ocl::Tensor live(rt, {4096});
@@ -131,7 +131,7 @@ TEST_CASE("a pool miss returns free buffers beyond half the bytes in use, larges
   CHECK(pool.stats().reserved == 16384 + 4096 + 6144);
   { const ocl::Tensor again(rt, {1536}); }  // a hit evicts nothing
   CHECK(pool.stats().reserved == 16384 + 4096 + 6144);
-  { const ocl::Tensor c(rt, {512}); }  // a miss: 10240 free > 8192, so the 6144 go
+  { const ocl::Tensor c(rt, {512}); }  // a miss: 10240 free > 4096, so the 6144 go
   CHECK(pool.stats().reserved == 16384 + 4096 + 2048);
   CHECK(pool.stats().inUse == 16384);
 }
