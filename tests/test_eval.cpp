@@ -15,6 +15,7 @@
 #include "video/metrics/evaluate.h"
 #include "video/metrics/report.h"
 #include "video/pipeline/classic_pipeline.h"
+#include "video/pipeline/network_methods.h"
 #include "video/synth/dataset_writer.h"
 
 using namespace bidacl;
@@ -58,6 +59,32 @@ const eval::EvalReport& fullReport() {
   return report;
 }
 
+std::unique_ptr<input::StereoSource> sequenceSource(int index) {
+  const std::string dir = syntheticRoot() + "/seq000" + std::to_string(index);
+  return input::openDirectories(dir + "/left", dir + "/right");
+}
+
+pipeline::FrameSink gatherInto(ref::HostTensor& prediction, std::mutex& mutex) {
+  return [&](int f, const ref::HostTensor&, const ref::HostTensor& d) {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::copy(d.data.begin(), d.data.end(), prediction.data.begin() + static_cast<std::ptrdiff_t>(f) * d.count());
+  };
+}
+
+// An eval row holds exactly what the metrics give for sequence `index` and a prediction.
+void checkRow(const metrics::SequenceResult& row, int index, const ref::HostTensor& prediction) {
+  const datasets::SyntheticSequence seq(syntheticRoot() + "/seq000" + std::to_string(index));
+  const auto left = seq.readAll(datasets::SyntheticSequence::Stream::Left);
+  const auto gt = seq.readAll(datasets::SyntheticSequence::Stream::Disparity);
+  const auto valid = seq.validDisparity();
+  metrics::ReplayFlowSource imageFlow(seq.readAll(datasets::SyntheticSequence::Stream::FlowForward));
+  metrics::DisFlowSource depthFlow;
+  const metrics::MetricSet direct =
+      metrics::evaluateSequence({left, prediction, gt, valid, seq.camera().focalBaseline()}, imageFlow, depthFlow);
+  CHECK(row.name == "seq000" + std::to_string(index));
+  for (const auto& [name, value] : direct.entries()) CHECK_MESSAGE(row.metrics.at(name) == value, name);
+}
+
 eval::EvalReport roundTrip(const eval::EvalReport& r, const std::string& name) {
   return eval::parseReport(eval::formatJson(r), name);
 }
@@ -77,26 +104,12 @@ TEST_CASE("sgbm and sgbm+filter side by side on a synthetic dataset, each number
   }
 
   // Sequence 1 with sgbm, straight from the pipeline and the metrics.
-  const datasets::SyntheticSequence seq(syntheticRoot() + "/seq0001");
-  auto source = input::openDirectories(syntheticRoot() + "/seq0001/left", syntheticRoot() + "/seq0001/right");
   ref::HostTensor prediction({5, 1, 48, 96});
   std::mutex mutex;
   pipeline::ClassicOptions classic;
   classic.filter = false;
-  pipeline::runClassic(test::runtime(), *source, classic, [&](int f, const ref::HostTensor&, const ref::HostTensor& d) {
-    std::lock_guard<std::mutex> lock(mutex);
-    std::copy(d.data.begin(), d.data.end(), prediction.data.begin() + static_cast<std::ptrdiff_t>(f) * 48 * 96);
-  });
-  const auto left = seq.readAll(datasets::SyntheticSequence::Stream::Left);
-  const auto gt = seq.readAll(datasets::SyntheticSequence::Stream::Disparity);
-  const auto valid = seq.validDisparity();
-  metrics::ReplayFlowSource imageFlow(seq.readAll(datasets::SyntheticSequence::Stream::FlowForward));
-  metrics::DisFlowSource depthFlow;
-  const metrics::MetricSet direct =
-      metrics::evaluateSequence({left, prediction, gt, valid, seq.camera().focalBaseline()}, imageFlow, depthFlow);
-  const auto& row = report.rows[1].result;
-  CHECK(row.name == "seq0001");
-  for (const auto& [name, value] : direct.entries()) CHECK_MESSAGE(row.metrics.at(name) == value, name);
+  pipeline::runClassic(test::runtime(), *sequenceSource(1), classic, gatherInto(prediction, mutex));
+  checkRow(report.rows[1].result, 1, prediction);
 
   // The table: one row per method, the frame-weighted mean of its sequences.
   const auto summary = report.summary();
@@ -210,13 +223,32 @@ TEST_CASE("the metric flow, shards and what cannot be evaluated") {
   CHECK(contains(test::errorOf([&] { eval::evaluate(*sk, methods({"sgbm"})); }), "give --save-predictions"));
   CHECK(contains(test::errorOf([&] { eval::evaluate(*ds, {}); }), "give --method or --predictions"));
   CHECK(contains(test::errorOf([&] { eval::evaluate(*ds, methods({"sgbm", "sgbm"})); }), "'sgbm' is given twice"));
-  CHECK(contains(test::errorOf([] { eval::findMethod("bidastereo"); }), "available: sgbm, sgbm+filter"));
+  CHECK(contains(test::errorOf([] { eval::findMethod("psmnet"); }), "available: sgbm, sgbm+filter, raftstereo,"));
   eval::EvalOptions weighted = methods({"sgbm"});
-  weighted.context.weights = "model.pth";
+  weighted.context.network.weights.file = "model.pth";
   CHECK(contains(test::errorOf([&] { eval::evaluate(*ds, weighted); }), "takes no --weights"));
 
   const std::string e = test::errorOf([] { eval::parseReport("{\"bidacl_eval\": 1, \"dataset\": 3}", "r.json"); });
   CHECK(e == "r.json: \"dataset\" is not a string");
   CHECK(contains(test::errorOf([] { eval::parseReport("[1, 2", "r.json"); }), "r.json: JSON:"));
   CHECK(test::errorOf([] { eval::parseReport("{}", "r.json"); }) == "r.json: not a bidacl eval report");
+}
+
+TEST_CASE("a network method of bidacl run, with its options, scores what the pipeline predicts") {
+  eval::EvalOptions o = methods({"raftstereo"});
+  o.context.network.weights.deterministic = true;
+  o.context.network.iters = 2;
+  const eval::EvalReport report = eval::evaluate(*synthetic(), o);
+  REQUIRE(report.rows.size() == 3);
+
+  pipeline::NetworkSettings settings = o.context.network;
+  auto& rt = test::runtime();
+  const auto built = pipeline::findNetworkMethod("raftstereo")->build(rt, settings);
+  const auto source = sequenceSource(2);
+  ref::HostTensor prediction({5, 1, 48, 96});
+  std::mutex mutex;
+  pipeline::NetworkRunOptions run;
+  run.frames = gatherInto(prediction, mutex);
+  pipeline::runNetwork(rt, 48, 96, built->loader(*source), built->stages(5, 48, 96, 4), run);
+  checkRow(report.rows[2].result, 2, prediction);
 }

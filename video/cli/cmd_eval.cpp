@@ -7,6 +7,7 @@
 #include "cl/runtime.h"
 #include "video/cli/args.h"
 #include "video/cli/commands.h"
+#include "video/cli/network_options.h"
 #include "video/cli/progress.h"
 #include "video/datasets/dataset.h"
 #include "video/eval/evaluation.h"
@@ -29,12 +30,11 @@ std::string datasetList() {
 }
 
 std::vector<Option> options() {
-  return {
+  std::vector<Option> o = {
       {"dataset", true, "", "the dataset: " + datasetList()},
       {"root", true, "", "its folder (layouts: README.md, Evaluation)"},
       {"method", true, "", "a method to run and score (repeat for a side-by-side table): " + methodList()},
       {"predictions", true, "", "score saved disparities instead: DIR/<sequence>/ one PFM or 16-bit PNG per frame (repeatable)"},
-      {"weights", true, "", "weights of a network method"},
       {"metric-flow", true, "", "flow of OPW/RTC: gt or dis (default: gt where the dataset has ground-truth flow, else dis)"},
       {"frames-limit", true, "", "score the first N frames of each sequence (default: the paper's, 0 = all)"},
       {"shard", true, "0/1", "take sequences k, k+N, k+2N, … only (cluster job arrays; combine with --merge)"},
@@ -49,6 +49,8 @@ std::vector<Option> options() {
       {"device", true, "", "OpenCL device: 'P:D' or part of its name"},
       {"quiet", false, "", "no progress on stderr"},
   };
+  for (Option& n : networkOptions()) o.push_back(std::move(n));
+  return o;
 }
 
 void writeText(const std::string& path, const std::string& text) {
@@ -108,7 +110,7 @@ int run(const std::vector<std::string>& argv) {
     if (!runtime) runtime.emplace(device);
     return *runtime;
   };
-  o.context.weights = args.get("weights");
+  o.context.network = networkSettings(args);
   std::unique_ptr<Progress> progress;
   const bool quiet = args.flag("quiet");
   o.starting = [&](const std::string& label, const datasets::Sequence& seq) {

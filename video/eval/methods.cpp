@@ -5,43 +5,75 @@
 #include <stdexcept>
 
 #include "video/pipeline/classic_pipeline.h"
+#include "video/pipeline/network_methods.h"
 
 namespace bidacl::eval {
 namespace {
 
 void refuseWeights(const MethodContext& context, const char* method) {
-  if (!context.weights.empty())
-    throw std::invalid_argument(std::string(method) + " is weight-free: it takes no --weights (got " + context.weights + ")");
+  for (const auto* w : {&context.network.weights, &context.network.stabilizerWeights})
+    if (!w->file.empty())
+      throw std::invalid_argument(std::string(method) + " is weight-free: it takes no " + w->option + " (got " +
+                                  w->file + ")");
 }
+
+// A pipeline's frame sink that gathers the whole video: (T,1,H,W), frame f at f.
+struct Gathered {
+  ref::HostTensor all;
+  std::mutex mutex;
+  Gathered(const input::StereoSource& source) : all({source.frameCount(), 1, source.height(), source.width()}) {}
+  pipeline::FrameSink sink(const MethodContext& context) {
+    return [this, &context](int f, const ref::HostTensor&, const ref::HostTensor& d) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        std::copy(d.data.begin(), d.data.end(), all.data.begin() + static_cast<std::ptrdiff_t>(d.count()) * f);
+      }
+      if (context.frameDone) context.frameDone();
+    };
+  }
+};
 
 ref::HostTensor runClassicMethod(const MethodContext& context, input::StereoSource& source, bool filter) {
   refuseWeights(context, filter ? "sgbm+filter" : "sgbm");
-  const int t = source.frameCount(), h = source.height(), w = source.width();
-  ref::HostTensor all({t, 1, h, w});
-  const size_t plane = static_cast<size_t>(h) * w;
-  std::mutex mutex;
+  Gathered out(source);
   pipeline::ClassicOptions options;
   options.filter = filter;
-  pipeline::runClassic(context.runtime(), source, options, [&](int f, const ref::HostTensor&, const ref::HostTensor& d) {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      std::copy(d.data.begin(), d.data.end(), all.data.begin() + static_cast<std::ptrdiff_t>(plane * f));
-    }
-    if (context.frameDone) context.frameDone();
-  });
-  return all;
+  pipeline::runClassic(context.runtime(), source, options, out.sink(context));
+  return std::move(out.all);
 }
 
-ref::HostTensor sgbm(const MethodContext& c, input::StereoSource& s) { return runClassicMethod(c, s, false); }
-ref::HostTensor sgbmFilter(const MethodContext& c, input::StereoSource& s) { return runClassicMethod(c, s, true); }
+// A method of bidacl run, with the same options and defaults.
+ref::HostTensor runNetworkMethod(const MethodContext& context, input::StereoSource& source,
+                                 const pipeline::NetworkMethod& method) {
+  pipeline::NetworkSettings settings = context.network;
+  if (settings.iters == 0) settings.iters = method.defaultIters;
+  const int window = settings.window >= 0 ? settings.window : method.defaultWindow;
+  ocl::Runtime& rt = context.runtime();
+  const auto built = method.build(rt, settings);
+  Gathered out(source);
+  pipeline::NetworkRunOptions options;
+  options.frames = out.sink(context);
+  const int T = source.frameCount(), H = source.height(), W = source.width();
+  pipeline::runNetwork(rt, H, W, built->loader(source), built->stages(T, H, W, window), options);
+  return std::move(out.all);
+}
 
 }  // namespace
 
 const std::vector<Method>& methods() {
-  static const std::vector<Method> all = {
-      {"sgbm", "OpenCV StereoSGBM per frame (weight-free)", sgbm},
-      {"sgbm+filter", "SGBM with the bidirectional alignment filter (weight-free)", sgbmFilter},
-  };
+  static const std::vector<Method> all = [] {
+    std::vector<Method> m = {
+        {"sgbm", "OpenCV StereoSGBM per frame (weight-free)",
+         [](const MethodContext& c, input::StereoSource& s) { return runClassicMethod(c, s, false); }},
+        {"sgbm+filter", "SGBM with the bidirectional alignment filter (weight-free)",
+         [](const MethodContext& c, input::StereoSource& s) { return runClassicMethod(c, s, true); }},
+    };
+    for (const auto& network : pipeline::networkMethods())
+      m.push_back({network.name, network.summary, [&network](const MethodContext& c, input::StereoSource& s) {
+                     return runNetworkMethod(c, s, network);
+                   }});
+    return m;
+  }();
   return all;
 }
 
