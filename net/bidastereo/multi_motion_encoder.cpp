@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "net/bidastereo/scale_state.h"
+#include "net/conv_params.h"
 #include "net/ops/elementwise.h"
 #include "net/ops/warp.h"
 
@@ -12,19 +13,15 @@ namespace {
 constexpr int kGroup = 9, kC1 = 96, kC2 = 192, kF1 = 128, kF2 = 64, kOut = 126 + kHiddenState;
 constexpr int kCatIn = kC2 + kF2 + 3 * kHiddenState;  // 400
 
-ops::Conv2d conv(ocl::Runtime& rt, const ParamScope& s, int out, int in, int k) {
-  return ops::Conv2d(rt, s.get("weight", {out, in, k, k}), s.get("bias", {out}));
-}
-
 }  // namespace
 
 MultiMotionEncoder::MultiMotionEncoder(ocl::Runtime& rt, const ParamScope& scope)
     : init_(scope.get("init_hidden_state", {1, 1, kHiddenState, 1, 1}).data),
-      convc1_(conv(rt, scope.sub("convc1"), kC1, kGroup, 1)),
-      convc2_(conv(rt, scope.sub("convc2"), kC2, 3 * kC1, 3)),
-      convf1_(conv(rt, scope.sub("convf1"), kF1, 2, 7)),
-      convf2_(conv(rt, scope.sub("convf2"), kF2, kF1, 3)),
-      conv_(conv(rt, scope.sub("conv"), kOut, kCatIn, 3)) {}
+      convc1_(loadConv2d(rt, scope.sub("convc1"), kGroup, kC1, 1)),
+      convc2_(loadConv2d(rt, scope.sub("convc2"), 3 * kC1, kC2, 3)),
+      convf1_(loadConv2d(rt, scope.sub("convf1"), 2, kF1, 7)),
+      convf2_(loadConv2d(rt, scope.sub("convf2"), kF1, kF2, 3)),
+      conv_(loadConv2d(rt, scope.sub("conv"), kCatIn, kOut, 3)) {}
 
 void MultiMotionEncoder::forward(ocl::Queue& q, const ocl::Tensor& corr, const ocl::Tensor& disp,
                                  const ocl::Tensor& mhs, const ocl::Tensor& flowsForward,

@@ -1,24 +1,21 @@
 #include "net/igev/update_block.h"
 
+#include "net/conv_params.h"
 #include "net/ops/elementwise.h"
 #include "net/ops/pool.h"
 #include "net/ops/resize.h"
 
 namespace bidacl::net::igev {
 namespace {
-ops::Conv2d conv(ocl::Runtime& rt, const ParamScope& scope, int in, int out, int kernel) {
-  return ops::Conv2d(rt, scope.get("weight", {out, in, kernel, kernel}), scope.get("bias", {out}));
-}
-
 const ops::PoolParams kPool2x = ops::PoolParams::square(3, 2, 1);  // count_include_pad: divisor 9
 }  // namespace
 
 MotionEncoder::MotionEncoder(ocl::Runtime& rt, const ParamScope& scope, int geoChannels)
-    : convc1_(conv(rt, scope.sub("convc1"), geoChannels, 64, 1)),
-      convc2_(conv(rt, scope.sub("convc2"), 64, 64, 3)),
-      convd1_(conv(rt, scope.sub("convd1"), 1, 64, 7)),
-      convd2_(conv(rt, scope.sub("convd2"), 64, 64, 3)),
-      conv_(conv(rt, scope.sub("conv"), 128, 127, 3)) {}
+    : convc1_(loadConv2d(rt, scope.sub("convc1"), geoChannels, 64, 1)),
+      convc2_(loadConv2d(rt, scope.sub("convc2"), 64, 64, 3)),
+      convd1_(loadConv2d(rt, scope.sub("convd1"), 1, 64, 7)),
+      convd2_(loadConv2d(rt, scope.sub("convd2"), 64, 64, 3)),
+      conv_(loadConv2d(rt, scope.sub("conv"), 128, 127, 3)) {}
 
 void MotionEncoder::forward(ocl::Queue& q, const ocl::Tensor& disp, const ocl::Tensor& geo,
                             const ocl::Tensor& motion) const {
@@ -38,9 +35,9 @@ UpdateBlock::UpdateBlock(ocl::Runtime& rt, const ParamScope& scope, int geoChann
       gru04_(rt, scope.sub("gru04"), 128, 128 + 128),
       gru08_(rt, scope.sub("gru08"), 128, 128 + 128),
       gru16_(rt, scope.sub("gru16"), 128, 128),
-      dispHead1_(conv(rt, scope.sub("disp_head.conv1"), 128, 256, 3)),
-      dispHead2_(conv(rt, scope.sub("disp_head.conv2"), 256, 1, 3)),
-      maskFeat_(conv(rt, scope.sub("mask_feat_4.0"), 128, 32, 3)) {}
+      dispHead1_(loadConv2d(rt, scope.sub("disp_head.conv1"), 128, 256, 3)),
+      dispHead2_(loadConv2d(rt, scope.sub("disp_head.conv2"), 256, 1, 3)),
+      maskFeat_(loadConv2d(rt, scope.sub("mask_feat_4.0"), 128, 32, 3)) {}
 
 void UpdateBlock::step(ocl::Queue& q, GruLevels& levels, const ocl::Tensor& geo, const ocl::Tensor& disp,
                        const ocl::Tensor& maskFeat) const {

@@ -2,23 +2,18 @@
 
 #include <stdexcept>
 
+#include "net/conv_params.h"
 #include "net/ops/elementwise.h"
 
 namespace bidacl::net {
 
-namespace {
-ops::Conv2d conv(ocl::Runtime& rt, const ParamScope& scope, int in, int out, int k) {
-  return ops::Conv2d(rt, scope.get("weight", {out, in, k, k}), scope.get("bias", {out}));
-}
-}  // namespace
-
 BasicMotionEncoder::BasicMotionEncoder(ocl::Runtime& rt, const ParamScope& s, const MotionEncoderDims& d)
     : dims_(d),
-      convc1_(conv(rt, s.sub("convc1"), d.corr, d.c1, 1)),
-      convc2_(conv(rt, s.sub("convc2"), d.c1, d.c2, 3)),
-      convf1_(conv(rt, s.sub("convf1"), 2, d.f1, 7)),
-      convf2_(conv(rt, s.sub("convf2"), d.f1, d.f2, 3)),
-      conv_(conv(rt, s.sub("conv"), d.c2 + d.f2, 126, 3)) {}
+      convc1_(loadConv2d(rt, s.sub("convc1"), d.corr, d.c1, 1)),
+      convc2_(loadConv2d(rt, s.sub("convc2"), d.c1, d.c2, 3)),
+      convf1_(loadConv2d(rt, s.sub("convf1"), 2, d.f1, 7)),
+      convf2_(loadConv2d(rt, s.sub("convf2"), d.f1, d.f2, 3)),
+      conv_(loadConv2d(rt, s.sub("conv"), d.c2 + d.f2, 126, 3)) {}
 
 ::cl::Event BasicMotionEncoder::forward(ocl::Queue& q, const ocl::Tensor& corr, const ocl::Tensor& flow,
                                         const ocl::Tensor& motion, const ocl::Events& wait) const {
