@@ -67,9 +67,9 @@ void checkUpdateCall(const std::string& scale, int chunk) {
   s.disp.upload(q, test::golden(kFolder, p + "flow.npy").data);
   if (scale == "s16") {
     for (int c = 0; c < net::kHiddenState; ++c)
-      ops::fill(q, s.mhs[s.current].channels(c, 1), block.encoder().initialHiddenState()[c]);
+      ops::fill(q, s.mhs.channels(c, 1), block.encoder().initialHiddenState()[c]);
   } else {
-    s.mhs[s.current].upload(q, test::golden(kFolder, p + "mhs.npy").data);
+    s.mhs.upload(q, test::golden(kFolder, p + "mhs.npy").data);
   }
   s.flowsForward = flowsAt(q, "flows_forward.npy", h, w);
   s.flowsBackward = flowsAt(q, "flows_backward.npy", h, w);

@@ -91,6 +91,10 @@ ocl::Tensor Cascade::forward(ocl::Queue& q, const FrameFeatures& left, const Fra
   for (const int factor : kFactors) {
     const int h = h4 / factor, w = w4 / factor;
     tfcl.setScale(q, factor);
+    // Every buffer size of a scale is its own, so what the last scale freed is of no more
+    // use in this window; on host-memory devices (PoCL) the pool's free list is process
+    // memory.
+    if (!previousM.empty()) rt.pool().trim();
     ScaleState s(rt, frames, h, w);
     s.flowsForward = resizedFlows(q, flowsForward, h, w, factor);
     s.flowsBackward = resizedFlows(q, flowsBackward, h, w, factor);
@@ -98,10 +102,10 @@ ocl::Tensor Cascade::forward(ocl::Queue& q, const FrameFeatures& left, const Fra
     ops::fill(q, s.disp, 0.f);
     if (!previousM.empty()) {
       ops::resizeBilinear(q, previousUp, s.disp.channels(0, 1), true, static_cast<float>(h) / previousUp.dim(2));
-      ops::resizeBilinear(q, previousM, s.mhs[s.current], true, 1.f);
+      ops::resizeBilinear(q, previousM, s.mhs, true, 1.f);
     } else {
       const std::vector<float>& init = update_.encoder().initialHiddenState();
-      for (int c = 0; c < kHiddenState; ++c) ops::fill(q, s.mhs[s.current].channels(c, 1), init[c]);
+      for (int c = 0; c < kHiddenState; ++c) ops::fill(q, s.mhs.channels(c, 1), init[c]);
     }
     previousUp = previousM = ocl::Tensor();
 

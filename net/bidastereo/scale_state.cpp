@@ -10,7 +10,7 @@ ScaleState::ScaleState(ocl::Runtime& rt, int frames_, int h_, int w_)
       zPart(rt, {1, kZPart, frames_, h_, w_}),
       delta(rt, {1, 2, frames_, h_, w_}),
       disp(rt, {frames_, 2, h_, w_}),
-      mhs{ocl::Tensor(rt, {frames_, kHiddenState, h_, w_}), ocl::Tensor(rt, {frames_, kHiddenState, h_, w_})} {
+      mhs(rt, {frames_, kHiddenState, h_, w_}) {
 }
 
 ocl::Tensor frameRange(const ocl::Tensor& bcthw, int t0, int n) {

@@ -31,15 +31,18 @@ struct ScaleState {
   ocl::Tensor zPart;    // (1, kZPart, T, h, w): a part of step 1's z gate
   ocl::Tensor delta;    // (1, 2, T, h, w): the flow head's output
   ocl::Tensor disp;     // (T, 2, h, w): disparity-flow; channel 1 (y) stays 0
-  ocl::Tensor mhs[2];   // (T, 48, h, w): M read by this iteration, M it writes
-  int current = 0;
+  ocl::Tensor mhs;      // (T, 48, h, w): M
+  // UpdateBlock::motion on frames [t0, t0+n) reads the old M of frames t0−1 and t0+n, so
+  // a chunk's new M waits here until the next chunk has read the old one (one chunk of
+  // M instead of a second copy for all frames); UpdateBlock::update writes the last.
+  ocl::Tensor pendingM;
+  int pendingT0 = 0;
   ocl::Tensor flowsForward, flowsBackward;  // (T−1, 2, h, w) at this scale (set by the cascade; empty when T = 1)
 
   ocl::Tensor net() const { return gru.channels(0, kHidden); }
   ocl::Tensor inp() const { return gru.channels(kGruInp, kHidden); }
   ocl::Tensor flowHeadHidden() const { return gru.channels(kGruGated, 2 * kHidden); }
-  const ocl::Tensor& hiddenState() const { return mhs[current]; }
-  const ocl::Tensor& nextHiddenState() const { return mhs[1 - current]; }
+  const ocl::Tensor& hiddenState() const { return mhs; }
 };
 
 // Frames [t0, t0+n) of a (1, C, T, h, w) tensor or channel view, as the (C, n, h, w)

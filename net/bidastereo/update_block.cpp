@@ -34,17 +34,27 @@ void UpdateBlock::motion(ocl::Queue& q, ScaleState& s, const ocl::Tensor& corr, 
   const ocl::Tensor motion = s.gru.channels(kGruMotion, kMotion);
   ops::transposeNC(q, out.channels(0, kMotionFeatures), frameRange(motion.channels(0, kMotionFeatures), t0, n));
   ops::transposeNC(q, disp, frameRange(motion.channels(kMotionFeatures, 2), t0, n));
-  ops::copy(q, out.channels(kMotionFeatures, kHiddenState), s.nextHiddenState().items(t0, n));
+  ocl::Tensor m(rt, {n, kHiddenState, s.h, s.w});
+  ops::copy(q, out.channels(kMotionFeatures, kHiddenState), m);
+  writePendingM(q, s);
+  s.pendingM = m;
+  s.pendingT0 = t0;
+}
+
+void UpdateBlock::writePendingM(ocl::Queue& q, ScaleState& s) {
+  if (s.pendingM.empty()) return;
+  ops::copy(q, s.pendingM, s.mhs.items(s.pendingT0, s.pendingM.dim(0)));
+  s.pendingM = ocl::Tensor();
 }
 
 void UpdateBlock::update(ocl::Queue& q, ScaleState& s) const {
+  writePendingM(q, s);
   gru_.forward(q, s.gru, s.zPart);
   flowHead_.forward(q, s.net(), s.flowHeadHidden(), s.delta);
   const ocl::Tensor dx = s.disp.channels(0, 1);
   ocl::Tensor delta(*q.runtime, {s.frames, 1, s.h, s.w});
   ops::transposeNC(q, s.delta.channels(0, 1).reshaped({1, s.frames, s.h, s.w}), delta);
   ops::axpby(q, dx, delta, dx);
-  s.current = 1 - s.current;
 }
 
 ocl::Tensor UpdateBlock::mask(ocl::Queue& q, const ScaleState& s, int t0, int n) const {

@@ -13,12 +13,13 @@ class UpdateBlock {
  public:
   UpdateBlock(ocl::Runtime& rt, const ParamScope& scope);
 
-  // The encoder on frames [t0, t0+n) (corr (n,27,h,w)): their motion features and
-  // disparity-flow go to the GRU's input, their new M to s.nextHiddenState().
+  // The encoder on frames [t0, t0+n) (corr (n,27,h,w)), chunks in increasing t0: their
+  // motion features and disparity-flow go to the GRU's input, their new M to s.mhs
+  // (through s.pendingM, so later chunks still read the old M of their neighbours).
   void motion(ocl::Queue& q, ScaleState& s, const ocl::Tensor& corr, int t0) const;
-  // After motion() covered every frame: the GRU updates net, the flow head gives
-  // s.delta, disp.x += Δx (disp.y stays 0, as the release zeroes it before each
-  // iteration) and the new M becomes the current one.
+  // After motion() covered every frame: the last new M goes in, the GRU updates net, the
+  // flow head gives s.delta, and disp.x += Δx (disp.y stays 0, as the release zeroes it
+  // before each iteration).
   void update(ocl::Queue& q, ScaleState& s) const;
   // 0.25·mask(net) of frames [t0, t0+n): (n,144,h,w), the ×4 convex upsampling weights.
   ocl::Tensor mask(ocl::Queue& q, const ScaleState& s, int t0, int n) const;
@@ -26,6 +27,7 @@ class UpdateBlock {
   const MultiMotionEncoder& encoder() const { return encoder_; }
 
  private:
+  static void writePendingM(ocl::Queue& q, ScaleState& s);
   MultiMotionEncoder encoder_;
   SKSepConvGRU3D gru_;
   FlowHead3D flowHead_;
