@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <mutex>
 
+#include "net/detweights.h"
 #include "tests/support.h"
 #include "video/datasets/synthetic.h"
 #include "video/eval/evaluation.h"
 #include "video/eval/report.h"
 #include "video/metrics/dis_flow_source.h"
 #include "video/metrics/evaluate.h"
+#include "video/metrics/raft_flow_source.h"
 #include "video/metrics/report.h"
 #include "video/pipeline/classic_pipeline.h"
 #include "video/pipeline/network_methods.h"
@@ -71,16 +73,19 @@ pipeline::FrameSink gatherInto(ref::HostTensor& prediction, std::mutex& mutex) {
   };
 }
 
-// An eval row holds exactly what the metrics give for sequence `index` and a prediction.
-void checkRow(const metrics::SequenceResult& row, int index, const ref::HostTensor& prediction) {
+// An eval row holds exactly what the metrics give for sequence `index` and a prediction,
+// with the given flows (default: the ground-truth flow for OPW/RTC, DIS for TCM).
+void checkRow(const metrics::SequenceResult& row, int index, const ref::HostTensor& prediction,
+              metrics::FlowSource* imageFlow = nullptr, metrics::FlowSource* depthFlow = nullptr) {
   const datasets::SyntheticSequence seq(syntheticRoot() + "/seq000" + std::to_string(index));
   const auto left = seq.readAll(datasets::SyntheticSequence::Stream::Left);
   const auto gt = seq.readAll(datasets::SyntheticSequence::Stream::Disparity);
   const auto valid = seq.validDisparity();
-  metrics::ReplayFlowSource imageFlow(seq.readAll(datasets::SyntheticSequence::Stream::FlowForward));
-  metrics::DisFlowSource depthFlow;
+  metrics::ReplayFlowSource exact(seq.readAll(datasets::SyntheticSequence::Stream::FlowForward));
+  metrics::DisFlowSource dis;
   const metrics::MetricSet direct =
-      metrics::evaluateSequence({left, prediction, gt, valid, seq.camera().focalBaseline()}, imageFlow, depthFlow);
+      metrics::evaluateSequence({left, prediction, gt, valid, seq.camera().focalBaseline()},
+                                imageFlow ? *imageFlow : exact, depthFlow ? *depthFlow : dis);
   CHECK(row.name == "seq000" + std::to_string(index));
   for (const auto& [name, value] : direct.entries()) CHECK_MESSAGE(row.metrics.at(name) == value, name);
 }
@@ -208,7 +213,7 @@ TEST_CASE("the metric flow, shards and what cannot be evaluated") {
   const auto ds = synthetic();
   CHECK(eval::parseMetricFlow("", *ds) == eval::MetricFlow::GroundTruth);
   CHECK(eval::parseMetricFlow("dis", *ds) == eval::MetricFlow::Dis);
-  CHECK(contains(test::errorOf([&] { eval::parseMetricFlow("raft", *ds); }), "RAFT network is not available"));
+  CHECK(eval::parseMetricFlow("raft", *ds) == eval::MetricFlow::Raft);
   CHECK(contains(test::errorOf([&] { eval::parseMetricFlow("farneback", *ds); }), "gt, dis or raft"));
   const auto dr = datasets::openDataset("dynamic_replica", test::fixturePath("datasets/dynamic_replica"), {});
   CHECK(eval::parseMetricFlow("", *dr) == eval::MetricFlow::Dis);  // one sequence has no flow
@@ -251,4 +256,25 @@ TEST_CASE("a network method of bidacl run, with its options, scores what the pip
   run.frames = gatherInto(prediction, mutex);
   pipeline::runNetwork(rt, 48, 96, built->loader(*source), built->stages(5, 48, 96, 4), run);
   checkRow(report.rows[2].result, 2, prediction);
+}
+
+TEST_CASE("--metric-flow raft: RAFT (20 iterations) aligns frames for OPW/RTC and depth maps for TCM, as the release") {
+  eval::EvalOptions o = methods({"sgbm"});
+  o.flow = eval::MetricFlow::Raft;
+  o.metricFlowWeights.deterministic = true;
+  o.shard = eval::Shard::parse("1/3");
+  const eval::EvalReport report = eval::evaluate(*synthetic(), o);
+  REQUIRE(report.rows.size() == 1);
+  CHECK(contains(eval::formatTable(report, false), "flow for OPW/RTC: RAFT; for TCM: RAFT (as the paper)"));
+  CHECK(roundTrip(report, "r.json").setup.flow == eval::MetricFlow::Raft);
+
+  detweights::DeterministicWeights weights;
+  const net::Raft raft(test::runtime(), checkpoint::ParamScope(weights));
+  metrics::RaftFlowSource flows(test::runtime(), raft);
+  ref::HostTensor prediction({5, 1, 48, 96});
+  std::mutex mutex;
+  pipeline::ClassicOptions classic;
+  classic.filter = false;
+  pipeline::runClassic(test::runtime(), *sequenceSource(1), classic, gatherInto(prediction, mutex));
+  checkRow(report.rows[0].result, 1, prediction, &flows, &flows);
 }

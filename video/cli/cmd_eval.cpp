@@ -35,7 +35,8 @@ std::vector<Option> options() {
       {"root", true, "", "its folder (layouts: README.md, Evaluation)"},
       {"method", true, "", "a method to run and score (repeat for a side-by-side table): " + methodList()},
       {"predictions", true, "", "score saved disparities instead: DIR/<sequence>/ one PFM or 16-bit PNG per frame (repeatable)"},
-      {"metric-flow", true, "", "flow of OPW/RTC: gt or dis (default: gt where the dataset has ground-truth flow, else dis)"},
+      {"metric-flow", true, "", "flow of the metrics: raft (the paper's, for OPW/RTC and TCM; needs --metric-flow-weights), gt or dis (OPW/RTC; TCM then uses DIS) (default: gt where the dataset has ground-truth flow, else dis)"},
+      {"metric-flow-weights", true, "", "RAFT checkpoint of --metric-flow raft (the release uses raft-things.pth)"},
       {"frames-limit", true, "", "score the first N frames of each sequence (default: the paper's, 0 = all)"},
       {"shard", true, "0/1", "take sequences k, k+N, k+2N, … only (cluster job arrays; combine with --merge)"},
       {"merge", false, "", "combine the JSON reports named after the options (shards) into one table"},
@@ -111,6 +112,11 @@ int run(const std::vector<std::string>& argv) {
     return *runtime;
   };
   o.context.network = networkSettings(args);
+  o.metricFlowWeights.file = args.get("metric-flow-weights");
+  o.metricFlowWeights.deterministic = args.flag("deterministic-weights");
+  o.metricFlowWeights.strict = !args.flag("non-strict");
+  if (o.flow != eval::MetricFlow::Raft && args.has("metric-flow-weights"))
+    throw std::invalid_argument("--metric-flow-weights is for --metric-flow raft");
   std::unique_ptr<Progress> progress;
   const bool quiet = args.flag("quiet");
   o.starting = [&](const std::string& label, const datasets::Sequence& seq) {

@@ -3,6 +3,8 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "video/io/frame_list.h"
@@ -11,6 +13,8 @@
 #include "video/io/pfm.h"
 #include "video/metrics/dis_flow_source.h"
 #include "video/metrics/evaluate.h"
+#include "video/metrics/raft_flow_source.h"
+#include "video/pipeline/network_weights.h"
 
 namespace bidacl::eval {
 namespace fs = std::filesystem;
@@ -71,13 +75,16 @@ MetricFlow parseMetricFlow(const std::string& text, const datasets::Dataset& dat
       throw std::invalid_argument("--metric-flow gt: the " + dataset.name() + " dataset has no ground-truth flow (use dis)");
     return MetricFlow::GroundTruth;
   }
-  if (text == "raft")
-    throw std::invalid_argument("--metric-flow raft: the RAFT network is not available in bidacl yet; use gt or dis");
+  if (text == "raft") return MetricFlow::Raft;
   throw std::invalid_argument("--metric-flow must be gt, dis or raft, got '" + text + "'");
 }
 
-const char* metricFlowKey(MetricFlow f) { return f == MetricFlow::GroundTruth ? "gt" : "dis"; }
-const char* metricFlowName(MetricFlow f) { return f == MetricFlow::GroundTruth ? "ground truth" : "DIS"; }
+const char* metricFlowKey(MetricFlow f) {
+  return f == MetricFlow::GroundTruth ? "gt" : f == MetricFlow::Raft ? "raft" : "dis";
+}
+const char* metricFlowName(MetricFlow f) {
+  return f == MetricFlow::GroundTruth ? "ground truth" : f == MetricFlow::Raft ? "RAFT" : "DIS";
+}
 
 Shard Shard::parse(const std::string& text) {
   Shard s;
@@ -155,6 +162,9 @@ EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options
     report.setup.methods.push_back(c.label);
   }
   std::vector<std::vector<EvalRow>> byCandidate(options.candidates.size());
+  std::unique_ptr<net::Raft> raft;
+  if (scored && options.flow == MetricFlow::Raft)
+    raft = pipeline::loadNetwork<net::Raft>(options.context.runtime(), options.metricFlowWeights, "raft");
   for (int i = 0; i < dataset.size(); ++i) {
     if (!options.shard.takes(i)) continue;
     const datasets::Sequence& seq = dataset.sequence(i);
@@ -177,9 +187,14 @@ EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options
       if (!options.savePredictions.empty())
         writePredictions((fs::path(options.savePredictions) / candidate.label / seq.name()).string(), prediction);
       if (!scored) continue;
-      metrics::DisFlowSource dis, depthFlow;
+      metrics::DisFlowSource dis, disDepth;
       GroundTruthFlowSource exact(seq);
-      metrics::FlowSource& imageFlow = options.flow == MetricFlow::GroundTruth ? static_cast<metrics::FlowSource&>(exact) : dis;
+      std::optional<metrics::RaftFlowSource> byRaft;
+      if (raft) byRaft.emplace(options.context.runtime(), *raft);
+      metrics::FlowSource& imageFlow = byRaft ? static_cast<metrics::FlowSource&>(*byRaft)
+                                       : options.flow == MetricFlow::GroundTruth ? static_cast<metrics::FlowSource&>(exact)
+                                                                                 : dis;
+      metrics::FlowSource& depthFlow = byRaft ? static_cast<metrics::FlowSource&>(*byRaft) : disDepth;
       const metrics::Sequence s{truth.left, prediction, truth.disparity, truth.valid, seq.focalBaseline()};
       byCandidate[c].push_back({candidate.label, i, {seq.name(), metrics::evaluateSequence(s, imageFlow, depthFlow), seq.frames()}});
     }

@@ -7,18 +7,19 @@
 #include "video/datasets/dataset.h"
 #include "video/eval/methods.h"
 #include "video/metrics/aggregate.h"
+#include "video/pipeline/network_weights.h"
 
 namespace bidacl::eval {
 
-// The optical flow OPW and RTC align frames with (the release: RAFT). TCM's flows of
-// depth maps have no ground truth and come from DIS either way.
-enum class MetricFlow { GroundTruth, Dis };
-// "gt" | "dis" | "" (the default: gt when every sequence has ground-truth flow, else
-// dis). "raft" is refused until the RAFT network is available; so is gt on a dataset
-// without ground-truth flow.
+// The optical flow of the flow-based metrics. Raft: the release's protocol, RAFT for
+// OPW/RTC (left frames) and for TCM (depth maps). GroundTruth and Dis: the dataset's
+// exact flow or OpenCV DIS for OPW/RTC, with TCM's flows of depth maps from DIS.
+enum class MetricFlow { GroundTruth, Dis, Raft };
+// "gt" | "dis" | "raft" | "" (the default: gt when every sequence has ground-truth flow,
+// else dis). gt on a dataset without ground-truth flow is refused.
 MetricFlow parseMetricFlow(const std::string& text, const datasets::Dataset& dataset);
-const char* metricFlowKey(MetricFlow f);   // "gt", "dis"
-const char* metricFlowName(MetricFlow f);  // "ground truth", "DIS"
+const char* metricFlowKey(MetricFlow f);   // "gt", "dis", "raft"
+const char* metricFlowName(MetricFlow f);  // "ground truth", "DIS", "RAFT"
 
 // "k/N" with 0 ≤ k < N: this run takes sequences k, k+N, k+2N, … of the dataset.
 struct Shard {
@@ -71,6 +72,9 @@ struct EvalOptions {
   // 000000.pfm … (each sequence folder appears when complete).
   std::string savePredictions;
   MethodContext context;
+  // The RAFT checkpoint of MetricFlow::Raft (the release uses raft-things), or the
+  // deterministic weights.
+  pipeline::WeightChoice metricFlowWeights{"", false, true, "--metric-flow-weights"};
   // Told about each (candidate, sequence) before it runs.
   std::function<void(const std::string& label, const datasets::Sequence& sequence)> starting;
 };

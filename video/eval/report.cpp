@@ -38,7 +38,8 @@ std::string describe(const EvalSetup& s, const std::vector<EvalRow>& rows) {
   if (s.shard.count > 1) out << " (shard " << s.shard.index << "/" << s.shard.count << ")";
   out << ", " << frames << " frames, " << (s.framesLimit > 0 ? "first " + std::to_string(s.framesLimit) + " frames of each"
                                                               : std::string("whole sequences"))
-      << "\nflow for OPW/RTC: " << metricFlowName(s.flow) << "; for TCM: DIS (the paper uses RAFT for both)\n";
+      << "\nflow for OPW/RTC: " << metricFlowName(s.flow) << "; for TCM: "
+      << (s.flow == MetricFlow::Raft ? "RAFT (as the paper)\n" : "DIS (the paper uses RAFT for both)\n");
   return out.str();
 }
 
@@ -179,8 +180,8 @@ EvalReport parseReport(const std::string& text, const std::string& file) {
     r.fail("\"shard\" must be [k, N] with 0 <= k < N");
   s.shard = {static_cast<int>(shard[0].integer), static_cast<int>(shard[1].integer)};
   const std::string flow = r.string(doc, "metric_flow");
-  if (flow != "gt" && flow != "dis") r.fail("unknown metric_flow '" + flow + "'");
-  s.flow = flow == "gt" ? MetricFlow::GroundTruth : MetricFlow::Dis;
+  if (flow != "gt" && flow != "dis" && flow != "raft") r.fail("unknown metric_flow '" + flow + "'");
+  s.flow = flow == "gt" ? MetricFlow::GroundTruth : flow == "raft" ? MetricFlow::Raft : MetricFlow::Dis;
   for (const auto& m : r.array(doc, "methods")) {
     if (m.kind != JsonValue::Kind::String) r.fail("\"methods\" must be a list of names");
     s.methods.push_back(m.string);
