@@ -2,11 +2,14 @@
 // next to the machine's measured FP32 FMA peak. Figures only.
 //   bench_conv [--quick] [--filter TEXT] [--min-seconds S]
 // --quick times only the planner's choice; --filter keeps shapes whose label contains TEXT.
+// Where Debian's python3-torch is installed, PyTorch's time for each shape (torch_conv.py,
+// same machine, same run) is printed with the ratio to the planner's choice.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <random>
 #include <string>
 #include <thread>
@@ -247,6 +250,36 @@ double loadAverage() {
 
 }  // namespace
 
+// PyTorch's ms per call for each shape (by label), from torch_conv.py run by Debian's
+// python3; empty, with a line saying why, when torch is not installed.
+std::map<std::string, double> torchTimes(const std::vector<Shape>& shapes, const std::string& filter, double minSeconds) {
+  std::map<std::string, double> out;
+  std::string json = "[";
+  for (const Shape& s : shapes) {
+    if (!filter.empty() && s.label.find(filter) == std::string::npos) continue;
+    const auto list = [](const ocl::Shape& v) {
+      std::string t = "[";
+      for (size_t i = 0; i < v.size(); ++i) t += (i ? "," : "") + std::to_string(v[i]);
+      return t + "]";
+    };
+    json += (json.size() > 1 ? "," : "") + std::string("{\"label\":\"") + s.label + "\",\"x\":" + list(s.x) +
+            ",\"w\":" + list(s.w) + ",\"stride\":" + std::to_string(s.stride) + ",\"groups\":" +
+            std::to_string(s.groups) + "}";
+  }
+  json += "]";
+  const std::string command = "/usr/bin/python3 " BIDACL_BENCH_DIR "/torch_conv.py '" + json + "' " +
+                              std::to_string(minSeconds) + " 2>/dev/null";
+  FILE* p = popen(command.c_str(), "r");
+  char line[512];
+  while (p && std::fgets(line, sizeof line, p)) {
+    const char* tab = std::strchr(line, '\t');
+    if (tab) out[std::string(line, static_cast<size_t>(tab - line))] = std::atof(tab + 1);
+  }
+  if (p) pclose(p);
+  if (out.empty()) std::printf("PyTorch: not available (Debian's python3-torch), no comparison\n");
+  return out;
+}
+
 int main(int argc, char** argv) {
   bool quick = false;
   std::string filter;
@@ -293,6 +326,7 @@ int main(int argc, char** argv) {
       {"3d 5x1x1 384->128 T4 @64x128", {1, 384, 4, 64, 128}, {128, 384, 5, 1, 1}},
       {"3d 3x3x3 128->256 T4 @64x128", {1, 128, 4, 64, 128}, {256, 128, 3, 3, 3}},
   };
+  const std::map<std::string, double> torchMs = torchTimes(shapes, filter, minSeconds);
   std::mt19937 rng(1);
   const double cores = rt.device().computeUnits;
   std::printf("%-30s %-32s %9s %8s %7s %8s %7s\n", "shape", "path", "ms/call", "GFLOP/s", "%peak", "cpu-GF/s",
@@ -308,6 +342,7 @@ int main(int argc, char** argv) {
     const ConvPlan chosen = chosenLayer.plan(s.x);
     const std::vector<ConvPlan> plans = quick ? std::vector<ConvPlan>{chosen} : alternatives(chosen);
     std::vector<ConvPlan> timed;  // as fitted to this input: a row block may shrink to another's
+    double chosenMs = 0;
     for (const ConvPlan& p : plans) {
       const bool isChosen = p == chosen, slow = p.path == ConvPlan::Path::Generic;
       const Layer layer(rt, s, w, b, isChosen ? std::nullopt : std::optional<ConvPlan>(p));
@@ -327,7 +362,12 @@ int main(int argc, char** argv) {
       std::printf("%-30s %-32s %9.2f %8.1f %6.1f%% %8.1f %6.1f%%\n", isChosen ? s.label.c_str() : "", what.c_str(),
                   t.wall * 1e3 * static_cast<double>(s.x[hDim]) / xs[hDim], g, 100 * g / peak, gc, 100 * gc / cpuPeak);
       std::fflush(stdout);
+      if (isChosen) chosenMs = t.wall * 1e3 * static_cast<double>(s.x[hDim]) / xs[hDim];
     }
+    if (const auto it = torchMs.find(s.label); it != torchMs.end())
+      std::printf("%-30s %-32s %9.2f %8.1f %6.1f%%   (bidacl %.2fx PyTorch's speed)\n", "", "PyTorch (CPU, same run)",
+                  it->second, flops(s, chosenLayer.out(s.x)) / it->second * 1e-6,
+                  100 * flops(s, chosenLayer.out(s.x)) / it->second * 1e-6 / peak, it->second / chosenMs);
   }
   std::printf("\n* = the planner's choice. load average after: %.2f\n", loadAverage());
   return 0;
