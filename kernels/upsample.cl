@@ -10,6 +10,24 @@
 // mask channels).
 #define UP_CHANNELS 4
 
+// The unnormalised terms of a softmax over m[0], m[stride], …, m[8·stride]: p[k] =
+// exp(m[k·stride] − max), returning their sum.
+inline float softmax9_terms(__global const float* m, int stride, float p[9]) {
+  float top = m[0];
+#pragma unroll
+  for (int k = 0; k < 9; ++k) {
+    p[k] = m[k * stride];
+    top = fmax(top, p[k]);
+  }
+  float sum = 0.0f;
+#pragma unroll
+  for (int k = 0; k < 9; ++k) {
+    p[k] = exp(p[k] - top);
+    sum += p[k];
+  }
+  return sum;
+}
+
 __kernel void convex_upsample(CTENSOR(flow), int flow_ns, CTENSOR(mask), int mask_ns, TENSOR(out), int out_ns,
                               int F, int H, int W, int rate, float scale) {
   const int jx = get_global_id(0), Y = get_global_id(1);
@@ -20,18 +38,7 @@ __kernel void convex_upsample(CTENSOR(flow), int flow_ns, CTENSOR(mask), int mas
   const int plane = H * W, cell = rate * rate;
   __global const float* m = PTR(mask) + n * mask_ns + (i * rate + j) * plane + y * W + x;
   float p[9];
-  float top = m[0];
-#pragma unroll
-  for (int k = 0; k < 9; ++k) {
-    p[k] = m[k * cell * plane];
-    top = fmax(top, p[k]);
-  }
-  float sum = 0.0f;
-#pragma unroll
-  for (int k = 0; k < 9; ++k) {
-    p[k] = exp(p[k] - top);
-    sum += p[k];
-  }
+  const float sum = softmax9_terms(m, cell * plane, p);
   int idx[9];
 #pragma unroll
   for (int k = 0; k < 9; ++k) {
@@ -65,18 +72,7 @@ __kernel void context_upsample(CTENSOR(disp), int disp_ns, CTENSOR(logits), int 
   const int x = X / rate, y = Y / rate;
   __global const float* m = PTR(logits) + n * logits_ns + Y * Wo + X;
   float p[9];
-  float top = m[0];
-#pragma unroll
-  for (int k = 0; k < 9; ++k) {
-    p[k] = m[k * oplane];
-    top = fmax(top, p[k]);
-  }
-  float sum = 0.0f;
-#pragma unroll
-  for (int k = 0; k < 9; ++k) {
-    p[k] = exp(p[k] - top);
-    sum += p[k];
-  }
+  const float sum = softmax9_terms(m, oplane, p);
   const float inv = 1.0f / sum;
   __global const float* d = PTR(disp) + n * disp_ns;
   float acc = 0.0f;
