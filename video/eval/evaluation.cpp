@@ -163,8 +163,11 @@ EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options
   }
   std::vector<std::vector<EvalRow>> byCandidate(options.candidates.size());
   std::unique_ptr<net::Raft> raft;
-  if (scored && options.flow == MetricFlow::Raft)
+  std::optional<metrics::RaftFlowSource> byRaft;
+  if (scored && options.flow == MetricFlow::Raft) {
     raft = pipeline::loadNetwork<net::Raft>(options.context.runtime(), options.metricFlowWeights, "raft");
+    byRaft.emplace(options.context.runtime(), *raft);
+  }
   for (int i = 0; i < dataset.size(); ++i) {
     if (!options.shard.takes(i)) continue;
     const datasets::Sequence& seq = dataset.sequence(i);
@@ -189,8 +192,6 @@ EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options
       if (!scored) continue;
       metrics::DisFlowSource dis, disDepth;
       GroundTruthFlowSource exact(seq);
-      std::optional<metrics::RaftFlowSource> byRaft;
-      if (raft) byRaft.emplace(options.context.runtime(), *raft);
       metrics::FlowSource& imageFlow = byRaft ? static_cast<metrics::FlowSource&>(*byRaft)
                                        : options.flow == MetricFlow::GroundTruth ? static_cast<metrics::FlowSource&>(exact)
                                                                                  : dis;
