@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "net/checkpoint/checkpoint_weights.h"
+#include "net/checkpoint/error.h"
 #include "net/checkpoint/safetensors.h"
 #include "net/detweights.h"
 #include "net/model_registry.h"
@@ -16,11 +17,14 @@
 
 namespace bidacl::test {
 
-inline ocl::Tensor toDevice(ocl::Queue& q, const ref::HostTensor& h) {
-  ocl::Tensor t(*q.runtime, h.shape);
+// h on the device with the given shape (goldens add unit dimensions), or its own.
+inline ocl::Tensor toDevice(ocl::Queue& q, const ref::HostTensor& h, ocl::Shape shape) {
+  ocl::Tensor t(*q.runtime, std::move(shape));
+  REQUIRE(t.count() == h.count());
   t.upload(q, h.data);
   return t;
 }
+inline ocl::Tensor toDevice(ocl::Queue& q, const ref::HostTensor& h) { return toDevice(q, h, h.shape); }
 
 inline ref::HostTensor toHost(ocl::Queue& q, const ocl::Tensor& t) { return {t.shape(), t.download(q)}; }
 

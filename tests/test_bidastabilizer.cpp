@@ -16,26 +16,19 @@
 #include "net/windows.h"
 #include "net/ops/elementwise.h"
 #include "tests/golden.h"
+#include "tests/network_checks.h"
 #include "tests/support.h"
 
 using namespace bidacl;
 
 namespace {
 
-// A golden tensor on the device with the given shape (the goldens add unit batch dims).
-ocl::Tensor device(ocl::Queue& q, const ref::HostTensor& h, ocl::Shape shape) {
-  ocl::Tensor t(test::runtime(), std::move(shape));
-  REQUIRE(t.count() == h.count());
-  t.upload(q, h.data);
-  return t;
-}
-
-ref::HostTensor host(ocl::Queue& q, const ocl::Tensor& t) { return {t.shape(), t.download(q)}; }
+using test::toHost;
 
 // Frames (T,C,H,W) of a golden (…,T,C,H,W).
 ocl::Tensor frames(ocl::Queue& q, const ref::HostTensor& h, int64_t channels) {
   const int64_t H = h.dim(-2), W = h.dim(-1);
-  return device(q, h, {h.count() / (channels * H * W), channels, H, W});
+  return test::toDevice(q, h, {h.count() / (channels * H * W), channels, H, W});
 }
 
 const net::BiDAStabilizer& stabilizer() {
@@ -82,7 +75,7 @@ const std::pair<ref::HostTensor, ref::HostTensor>& endToEnd(const EndToEnd& e) {
   const ocl::Tensor out = e.kernelSize ? stabilizer().forwardBatch(q, video, disp, e.kernelSize)
                                        : stabilizer().forward(q, video, disp);
   CHECK(out.shape() == disp.shape());  // exactly T frames, cropped back
-  result = {host(q, out), c.output};
+  result = {toHost(q, out), c.output};
   return result;
 }
 
@@ -97,13 +90,13 @@ TEST_CASE("the temporal part on the release's flows reproduces every golden stag
   const net::BiDAStabilizer::Flows flows{frames(q, fwd, 2), frames(q, bwd, 2)};
   net::StabilizerTrace trace;
   const ocl::Tensor out = stabilizer().stabilize(q, frames(q, disp, 1), flows, &trace);
-  test::checkParity("output", host(q, out), output);
+  test::checkParity("output", toHost(q, out), output);
   for (const auto& [file, ours] : {std::pair{"feat_extract_input.npy", trace.featExtractInput},
                                    {"feat_extract_output_c8.npy", trace.features.channels(0, 8)},
                                    {"backward_states_c8.npy", trace.backwardStates.channels(0, 8)},
                                    {"forward_states_c8.npy", trace.forwardStates.channels(0, 8)}}) {
     const auto golden = test::golden("bidastabilizer", file);
-    if (!golden.data.empty()) test::checkParity(file, host(q, ours), golden);
+    if (!golden.data.empty()) test::checkParity(file, toHost(q, ours), golden);
   }
 }
 
@@ -113,8 +106,8 @@ TEST_CASE("flows: SEA-RAFT-S with batch statistics between neighbouring frames, 
   if (video.data.empty() || fwd.data.empty() || bwd.data.empty()) return;
   auto& q = test::runtime().queue(0);
   const net::BiDAStabilizer::Flows flows = stabilizer().flows(q, frames(q, video, 3));
-  test::checkParity("flow_forward", host(q, flows.forward), fwd);
-  test::checkParity("flow_backward", host(q, flows.backward), bwd);
+  test::checkParity("flow_forward", toHost(q, flows.forward), fwd);
+  test::checkParity("flow_backward", toHost(q, flows.backward), bwd);
 
   // The correlation path 720p frames take gives the same flows.
   detweights::DeterministicWeights weights;
@@ -125,7 +118,7 @@ TEST_CASE("flows: SEA-RAFT-S with batch statistics between neighbouring frames, 
   ocl::Tensor flow(test::runtime(), {1, 2, v.dim(2), v.dim(3)});
   raft.flow(q, pair, raft.features(q, pair.channels(0, 3)), raft.features(q, pair.channels(3, 3)), 4, flow);
   const int64_t n = flow.count();
-  test::checkParity("flow_backward[0] (features path)", host(q, flow),
+  test::checkParity("flow_backward[0] (features path)", toHost(q, flow),
                     ref::HostTensor(flow.shape(), std::vector<float>(bwd.data.begin(), bwd.data.begin() + n)));
 }
 
@@ -180,7 +173,7 @@ TEST_CASE("a synthesized stabilizer checkpoint loads strictly; another network's
   if (!disp.data.empty() && !output.data.empty() && !fwd.data.empty() && !bwd.data.empty()) {
     auto& q = rt.queue(0);
     const net::BiDAStabilizer::Flows flows{frames(q, fwd, 2), frames(q, bwd, 2)};
-    test::checkParity("output (loaded checkpoint)", host(q, loaded.stabilize(q, frames(q, disp, 1), flows)), output);
+    test::checkParity("output (loaded checkpoint)", toHost(q, loaded.stabilize(q, frames(q, disp, 1), flows)), output);
   }
 
   checkpoint::StateDict other = detweights::synthesize(net::declaredParams(*net::ModelRegistry::builtin().find("searaft"), rt).specs);
@@ -204,7 +197,7 @@ TEST_CASE("end to end: the outputs are as close to the release's as rounding-lev
     if (state >> 31) x = std::nextafter(x, (state & 0x40000000u) ? 1e9f : -1e9f);
   }
   auto& q = test::runtime().queue(0);
-  const ref::HostTensor perturbed = host(q, stabilizer().forward(q, frames(q, video, 3), frames(q, c.disp, 1)));
+  const ref::HostTensor perturbed = toHost(q, stabilizer().forward(q, frames(q, video, 3), frames(q, c.disp, 1)));
   const double spread = test::checkParity("output from the perturbed input vs ours (spread)", perturbed,
                                           ref::HostTensor(golden.shape, ours.data), 1e-3);
   const double error = test::checkParity("ours vs the release", ours, golden, 1e-3);

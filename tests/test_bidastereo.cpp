@@ -9,6 +9,7 @@
 #include "net/ops/copy.h"
 #include "net/ops/resize.h"
 #include "tests/golden.h"
+#include "tests/network_checks.h"
 #include "tests/support.h"
 
 using namespace bidacl;
@@ -17,14 +18,8 @@ namespace {
 
 const char* const kFolder = "bidastereo";
 
-ocl::Tensor toDevice(ocl::Queue& q, const ref::HostTensor& t, ocl::Shape shape) {
-  ocl::Tensor d(test::runtime(), std::move(shape));
-  REQUIRE(d.count() == t.count());
-  d.upload(q, t.data);
-  return d;
-}
-
-ref::HostTensor toHost(ocl::Queue& q, const ocl::Tensor& t) { return {t.shape(), t.download(q)}; }
+using test::toDevice;
+using test::toHost;
 
 ocl::Tensor perFrame(ocl::Queue& q, const ocl::Tensor& bcthw) {
   const ocl::Shape& s = bcthw.shape();

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <functional>
 #include <mutex>
 
 #include "net/bidastabilizer/bida_stabilizer.h"
@@ -106,38 +107,39 @@ TEST_CASE("raftstereo: each frame's disparity is RaftStereo::forward's, negated"
   test::checkParity("raftstereo pipeline", ours, reference);
 }
 
-TEST_CASE("raftstereo+stabilizer: the stabilizer's forward on RAFT-Stereo's frames") {
+namespace {
+
+// A "+stabilizer" method against BiDAStabilizer::forward on the per-frame network's
+// NEGATIVE disparities, which `negative` gives for frame t's (1,3,H,W) images.
+void checkStabilized(const std::string& method,
+                     const std::function<std::vector<float>(const ocl::Tensor&, const ocl::Tensor&, int iters)>& negative) {
   auto& rt = test::runtime();
   const int T = 3, iters = 2;
   synth::RenderedSource source(kH, kW, T);
-  const auto ours = runMethod("raftstereo+stabilizer", deterministic(iters), source, 50);
-  const auto stereo = deterministicNetwork<net::RaftStereo>();
+  const auto ours = runMethod(method, deterministic(iters), source, 50);
   const auto l = video(source, true), r = video(source, false);
   ocl::Tensor disp(rt, {T, 1, kH, kW});
-  for (int t = 0; t < T; ++t) {
-    const auto x = stereo->forward(rt.queue(0), l.items(t, 1), r.items(t, 1), iters);
-    disp.items(t, 1).upload(rt.queue(0), x.download(rt.queue(0)));
-  }
+  for (int t = 0; t < T; ++t) disp.items(t, 1).upload(rt.queue(0), negative(l.items(t, 1), r.items(t, 1), iters));
   const auto stabilizer = deterministicNetwork<net::BiDAStabilizer>();
   const auto reference = stabilizer->forward(rt.queue(0), l, disp).download(rt.queue(0));
-  test::checkParity("raftstereo+stabilizer pipeline", ours, negated(reference, {T, 1, kH, kW}));
+  test::checkParity(method + " pipeline", ours, negated(reference, {T, 1, kH, kW}));
+}
+
+}  // namespace
+
+TEST_CASE("raftstereo+stabilizer: the stabilizer's forward on RAFT-Stereo's frames") {
+  const auto stereo = deterministicNetwork<net::RaftStereo>();
+  checkStabilized("raftstereo+stabilizer", [&](const ocl::Tensor& l, const ocl::Tensor& r, int iters) {
+    return stereo->forward(test::runtime().queue(0), l, r, iters).download(test::runtime().queue(0));
+  });
 }
 
 TEST_CASE("igevstereo+stabilizer: the stabilizer's forward on IGEV-Stereo's negated frames") {
-  auto& rt = test::runtime();
-  const int T = 3, iters = 2;
-  synth::RenderedSource source(kH, kW, T);
-  const auto ours = runMethod("igevstereo+stabilizer", deterministic(iters), source, 50);
   const auto stereo = deterministicNetwork<net::IgevStereo>();
-  const auto l = video(source, true), r = video(source, false);
-  ocl::Tensor disp(rt, {T, 1, kH, kW});
-  for (int t = 0; t < T; ++t) {
-    const auto d = stereo->forward(rt.queue(0), l.items(t, 1), r.items(t, 1), iters).download(rt.queue(0));
-    disp.items(t, 1).upload(rt.queue(0), negated(d, {1, 1, kH, kW}).data);
-  }
-  const auto stabilizer = deterministicNetwork<net::BiDAStabilizer>();
-  const auto reference = stabilizer->forward(rt.queue(0), l, disp).download(rt.queue(0));
-  test::checkParity("igevstereo+stabilizer pipeline", ours, negated(reference, {T, 1, kH, kW}));
+  checkStabilized("igevstereo+stabilizer", [&](const ocl::Tensor& l, const ocl::Tensor& r, int iters) {
+    return negated(stereo->forward(test::runtime().queue(0), l, r, iters).download(test::runtime().queue(0)),
+                   {1, 1, kH, kW}).data;
+  });
 }
 
 TEST_CASE("sgbm+stabilizer: BiDAStabilizer.forward_batch on SGBM's filled disparities, over several windows") {

@@ -5,19 +5,12 @@
 #include "net/detweights.h"
 #include "net/searaft/sea_raft.h"
 #include "tests/golden.h"
+#include "tests/network_checks.h"
 #include "tests/support.h"
 
 using namespace bidacl;
 
 namespace {
-
-ocl::Tensor device(ocl::Queue& q, const ref::HostTensor& h, ocl::Shape shape) {
-  ocl::Tensor t(test::runtime(), std::move(shape));
-  t.upload(q, h.data);
-  return t;
-}
-
-ref::HostTensor host(ocl::Queue& q, const ocl::Tensor& t) { return {t.shape(), t.download(q)}; }
 
 // Item k of a golden tensor stacked along its first dimension.
 ref::HostTensor item(const ref::HostTensor& all, int64_t k) {
@@ -42,13 +35,13 @@ TEST_CASE("SEA-RAFT-S reproduces golden/searaft: every iteration's flow, the inf
     const net::SeaRaft model(rt, checkpoint::ParamScope(weights), net::NormKind::BatchEval, path);
     net::SeaRaftTrace trace;
     const ocl::Tensor out =
-        model.forward(q, device(q, image1, image1.shape), device(q, image2, image2.shape), 4, &trace);
-    test::checkParity("flow", host(q, out), flow);
+        model.forward(q, test::toDevice(q, image1), test::toDevice(q, image2), 4, &trace);
+    test::checkParity("flow", test::toHost(q, out), flow);
     const auto all = test::golden("searaft", "flow_all.npy"), info = test::golden("searaft", "info.npy");
     if (all.data.empty() || info.data.empty()) continue;
     REQUIRE(trace.flows.size() == 5);
-    for (int k = 0; k < 5; ++k) test::checkParity("flow_all[" + std::to_string(k) + "]", host(q, trace.flows[k]), item(all, k));
-    test::checkParity("info", host(q, trace.info), info);
+    for (int k = 0; k < 5; ++k) test::checkParity("flow_all[" + std::to_string(k) + "]", test::toHost(q, trace.flows[k]), item(all, k));
+    test::checkParity("info", test::toHost(q, trace.info), info);
   }
 }
 
