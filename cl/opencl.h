@@ -1,7 +1,7 @@
 #pragma once
 // The one place the OpenCL C++ bindings are included, so every file agrees on the
 // target version (OpenCL 1.2: what PoCL's compiler accepts) and on error handling
-// (return codes, checked by bidacl::cl::check with the call's name).
+// (return codes, checked by bidacl::ocl::check of cl/error.h with the call's name).
 #ifndef CL_HPP_TARGET_OPENCL_VERSION
 #define CL_HPP_TARGET_OPENCL_VERSION 120
 #endif

@@ -1,4 +1,5 @@
-// IGEV-Stereo's Combined_Geo_Encoding_Volume lookup (SPEC-IGEV §7). Per pixel (x, y) and
+// IGEV-Stereo's Combined_Geo_Encoding_Volume lookup
+// (third_party/IGEV-Stereo/core/geometry.py). Per pixel (x, y) and
 // level i, with the current disparity d and taps k = −R … R:
 //   geo:  G_i[c] along the disparity axis at d/2^i + k (GEO_C channels, channel c·TAPS + k)
 //   corr: C_i[y][x] along the right-image columns at x/2^i − d/2^i + k

@@ -1,4 +1,4 @@
-// BiDAStereo's TFCL local correlation (SPEC §3): out[9m + k](p) = mean over C of
+// BiDAStereo's TFCL local correlation (models/core/corr.py, TFCL): out[9m + k](p) = mean over C of
 // l(p)·R'(p + r_k) for right item m·N + n against left item n, R' edge-replicated; the
 // window (WIN_H × WIN_W = 1×9 or 3×3, a build option) has k = row·WIN_W + col.
 //

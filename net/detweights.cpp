@@ -77,7 +77,7 @@ ref::HostTensor DeterministicWeights::fetch(const checkpoint::ParamSpec& spec) {
 checkpoint::StateDict synthesize(const std::vector<checkpoint::ParamSpec>& specs) {
   checkpoint::StateDict sd;
   sd.file = "deterministic weights";
-  sd.format = "synthesized (WEIGHTS.md)";
+  sd.format = "synthesized (deterministic recipe)";
   sd.layout = "bare state dict";
   for (const auto& spec : specs)
     for (const auto& key : spec.keys) {

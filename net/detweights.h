@@ -8,12 +8,12 @@
 
 namespace bidacl::detweights {
 
-// The deterministic weights of ../shared/golden/WEIGHTS.md: every tensor a pure function of
-// its full key and shape, bit-identical to detweights.py, so parity tests get the weights
-// the golden tensors were computed with without storing any.
+// The deterministic weights (docs/release-conventions.md#deterministic-weights): every tensor a pure
+// function of its full key and shape, bit-identical to the numpy recipe the golden tensors
+// were computed with, so parity tests get those weights without storing any.
 uint64_t fnv1a64(const std::string& text);
 uint64_t splitmix64(uint64_t x);
-// WEIGHTS.md "Gains": 1 unless the key ends with one of the listed suffixes.
+// docs/release-conventions.md#gains: 1 unless the key ends with one of the listed suffixes.
 double gainFor(const std::string& key);
 // The float32 tensor for `key` (C order). num_batches_tracked is an int64 0 in the recipe;
 // as a float it is 0 too.

@@ -27,7 +27,7 @@ class ParamRecorder : public checkpoint::WeightSource {
 // A supported network: `declare` builds the network on `rt` with its parameters served by
 // a scope: the same code path that loads a checkpoint or the deterministic weights.
 struct NetworkDescription {
-  std::string name;     // as the CLI names it, and as ../shared/golden names its folder: "raft", "bidastereo", …
+  std::string name;     // as the CLI and the golden data's folders name it: "raft", "bidastereo", …
   std::string summary;
   std::function<void(ocl::Runtime& rt, const ParamScope&)> declare;
 };
@@ -35,7 +35,7 @@ struct NetworkDescription {
 struct NetworkParams {
   std::vector<ParamSpec> specs;
   size_t keys() const;          // distinct state-dict keys
-  int64_t learnable() const;    // parameters, a tensor declared under several keys once (SPEC §7)
+  int64_t learnable() const;    // parameters, shared tensors once (docs/release-conventions.md#parameter-counts)
   const ParamSpec* find(const std::string& key) const;
 };
 NetworkParams declaredParams(const NetworkDescription& net, ocl::Runtime& rt);

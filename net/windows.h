@@ -4,9 +4,9 @@
 namespace bidacl::net {
 
 // How the release cuts a long video into overlapping windows and which frames of each
-// window it keeps (SPEC §2 for BiDAStabilizer.forward_batch, §3 for
-// BiDAStereo.forward_batch_test). bidacl runs the same windows, so the kept frames get
-// the release's numbers, but emits every frame exactly once:
+// window it keeps (docs/release-conventions.md#stabilizer-windows for
+// BiDAStabilizer.forward_batch, #bidastereo-windows for BiDAStereo.forward_batch_test). bidacl runs the
+// same windows, so the kept frames get the release's numbers, but emits every frame exactly once:
 // - where the release emits a frame twice (odd K: consecutive keep ranges overlap by
 //   one; the stabilizer's pass-through of a window of fewer than 3 frames that starts
 //   inside frames already kept), the first window that keeps it provides it;

@@ -1,5 +1,5 @@
 // BiDAStabilizer against golden/bidastabilizer, stabilizer_batch and stabilizer_windows
-// (the release with the deterministic weights of WEIGHTS.md, its SEA-RAFT normalising with
+// (the release with the deterministic weights, its SEA-RAFT normalising with
 // each call's batch statistics), and loading checkpoints strictly.
 #include <doctest/doctest.h>
 

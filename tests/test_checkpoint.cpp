@@ -164,7 +164,7 @@ TEST_CASE("bare and {'state_dict': …} layouts of a real module; norm3 is also 
   CHECK(wrapped.otherEntries == std::vector<std::string>{"epoch"});
   REQUIRE(bare.size() == 14);
   REQUIRE(wrapped.size() == 14);
-  // The fixture holds WEIGHTS.md's values, the shared norm those of its downsample.1 name.
+  // The fixture holds the deterministic recipe's values, the shared norm those of its downsample.1 name.
   for (const auto& nt : bare.tensors()) {
     CAPTURE(nt.key);
     std::string recipeKey = nt.key;

@@ -1,4 +1,4 @@
-// Deterministic weights (../shared/golden/WEIGHTS.md) and the model registry's key sets.
+// Deterministic weights (docs/release-conventions.md#deterministic-weights) and the model registry's key sets.
 #include <doctest/doctest.h>
 
 #include <cstdio>
@@ -92,7 +92,7 @@ net::NetworkDescription fromKeys(const std::string& name, std::vector<KeyLine> k
 
 }  // namespace
 
-TEST_CASE("the check values of WEIGHTS.md, bit for bit") {
+TEST_CASE("the check values of the recipe, bit for bit") {
   const struct {
     const char* key;
     ocl::Shape shape;
@@ -170,7 +170,7 @@ TEST_CASE("registry mechanism end to end on networks replayed from keys.txt (tes
   for (const auto& [name, learnable] : kGolden) {
     CAPTURE(name);
     const auto params = net::declaredParams(*registry.find(name), test::runtime());
-    CHECK(params.learnable() == learnable);  // SPEC §7: shared tensors once, no running statistics
+    CHECK(params.learnable() == learnable);  // docs/release-conventions.md#parameter-counts
     CHECK(params.keys() == readKeys(test::sharedPath(std::string("golden/") + name + "/keys.txt")).size());
   }
 

@@ -1,4 +1,4 @@
-// The evaluation metrics (SPEC §6): every value the release's eval_batch returns for the
+// The evaluation metrics (docs/release-conventions.md#metrics): every value the release's eval_batch returns for the
 // golden arrays, and hand-worked cases of each metric family.
 #include <doctest/doctest.h>
 

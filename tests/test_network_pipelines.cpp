@@ -343,7 +343,7 @@ TEST_CASE("network weights: a checkpoint or the deterministic recipe, and the er
   std::ofstream(dir / "broken.pth") << "not a checkpoint";
   pipeline::WeightChoice broken{dir / "broken.pth", false, true, "--weights"};
   CHECK(test::errorOf([&] { pipeline::NetworkWeights(rt, broken, "raftstereo"); }).find("broken.pth") != std::string::npos);
-  // The recipe serves what is asked: WEIGHTS.md's values, a key's own.
+  // The recipe serves what is asked: the recipe's values, a key's own.
   pipeline::WeightChoice deterministic;
   deterministic.deterministic = true;
   pipeline::NetworkWeights w(rt, deterministic, "raftstereo");

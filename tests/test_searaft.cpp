@@ -1,5 +1,5 @@
 // SEA-RAFT-S (eval-mode batch norm) against golden/searaft, computed by the release with
-// the deterministic weights of WEIGHTS.md.
+// the deterministic weights (docs/release-conventions.md#deterministic-weights).
 #include <doctest/doctest.h>
 
 #include "net/detweights.h"

@@ -35,8 +35,9 @@ float at(const ref::HostTensor& t, int c, int y, int x) {
   return t.data[(static_cast<size_t>(c) * t.dim(1) + y) * t.dim(2) + x];
 }
 
-// SPEC §1 alignment: bilinear sampling of `image` at p + (dx, dy), pixel centres at
-// integers, zeros outside. (Private to this test until video/metrics provides one.)
+// The alignment of docs/release-conventions.md#alignment: bilinear sampling of `image` at
+// p + (dx, dy), pixel centres at integers, zeros outside. (Private to this test until
+// video/metrics provides one.)
 ref::HostTensor align(const ref::HostTensor& image, const ref::HostTensor& dx, const ref::HostTensor& dy) {
   const int c = static_cast<int>(image.dim(0)), h = static_cast<int>(image.dim(1)), w = static_cast<int>(image.dim(2));
   ref::HostTensor out({c, h, w});

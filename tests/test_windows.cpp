@@ -1,4 +1,5 @@
-// The release's window and keep rules for long videos (SPEC §2, §3).
+// The release's window and keep rules for long videos (docs/release-conventions.md#stabilizer-windows,
+// #bidastereo-windows).
 #include <doctest/doctest.h>
 
 #include <cstddef>
@@ -19,7 +20,7 @@ std::vector<std::pair<int, int>> ranges(const WindowPlan& p) {
 }  // namespace
 
 TEST_CASE("stabilizer windows: the release's examples") {
-  // SPEC §2, K = 50: frames 0–36 from the first window, 37–61 from the second.
+  // docs/release-conventions.md#stabilizer-windows, K = 50: frames 0–36 from the first window, 37–61 from the second.
   auto p = stabilizerWindows(200, 50);
   auto r = ranges(p);
   REQUIRE(r.size() >= 2);
@@ -50,7 +51,7 @@ TEST_CASE("stabilizer windows: the release's duplicated frame is emitted once") 
 }
 
 TEST_CASE("BiDAStereo windows: the release's examples") {
-  // SPEC §3, K = 20: frames 0–14, 15–24, 25–34, …
+  // docs/release-conventions.md#bidastereo-windows, K = 20: frames 0–14, 15–24, 25–34, …
   auto p = bidastereoWindows(100, 20);
   auto r = ranges(p);
   CHECK(r[0] == std::make_pair(0, 14));

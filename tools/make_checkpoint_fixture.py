@@ -69,7 +69,7 @@ def nested():
 
 
 class Block(torch.nn.Module):
-    """A RAFT-style residual skip: norm3 is also downsample.1 (SPEC §5 'Shared details')."""
+    """A RAFT-style residual skip: norm3 is also downsample.1 (docs/release-conventions.md#shared-state-dict-keys)."""
 
     def __init__(self):
         super().__init__()
@@ -79,7 +79,7 @@ class Block(torch.nn.Module):
 
 
 def block(dw):
-    """Filled with WEIGHTS.md's recipe; the shared norm holds downsample.1's values."""
+    """Filled with the deterministic-weights recipe; the shared norm holds downsample.1's values."""
     b = Block()
     with torch.no_grad():
         for key, t in b.state_dict(keep_vars=True).items():

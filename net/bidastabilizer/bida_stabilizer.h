@@ -13,7 +13,7 @@ struct StabilizerTrace {
   ocl::Tensor forwardStates;     // (T,48,H,W) g
 };
 
-// BiDAStabilizer (SPEC §2): SEA-RAFT-S flows between neighbouring frames (`raft.model.`,
+// BiDAStabilizer (models/core/bidastabilizer.py): SEA-RAFT-S flows between neighbouring frames (`raft.model.`,
 // batch-statistics norm), then the temporal part: neighbour alignment of the disparities,
 // `feat_extract`, the backward and forward recurrences (`backward_resblocks`,
 // `forward_resblocks`) and the per-frame head (`fusion`, `conv_hr`, `conv_last`).
@@ -29,7 +29,7 @@ class BiDAStabilizer {
   BiDAStabilizer(ocl::Runtime& rt, const ParamScope& scope, CorrPath corr = CorrPath::Auto);
 
   struct Flows {
-    ocl::Tensor forward, backward;  // (T-1,2,H,W) each, SPEC §1 directions; empty for T = 1
+    ocl::Tensor forward, backward;  // (T-1,2,H,W) each, docs/release-conventions.md#flow-directions; empty for T = 1
   };
   // video (T,3,H,W) RGB 0..255, already padded (H, W divisible by 8, at least 64):
   // backward[i] = flow(i → i+1), forward[i] = flow(i+1 → i). Each frame's fnet runs once.

@@ -21,7 +21,7 @@ class ResidualBlockNoBN {
 
 // BasicVSR's ResidualBlocksWithInputConv (`main.0` conv3×3 in→out + LeakyReLU(0.1), then
 // `main.2.<k>` ResidualBlockNoBN × blocks): BiDAStabilizer's `feat_extract` (3→48),
-// `backward_resblocks` and `forward_resblocks` (96→48), SPEC §2.
+// `backward_resblocks` and `forward_resblocks` (96→48), models/core/bidastabilizer.py.
 class ResidualBlocksWithInputConv {
  public:
   ResidualBlocksWithInputConv(ocl::Runtime& rt, const ParamScope& scope, int in, int out = 48, int blocks = 5);

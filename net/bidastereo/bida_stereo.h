@@ -5,7 +5,7 @@
 
 namespace bidacl::net {
 
-// BiDAStereo (SPEC §3): `fnet` on the left and right frames at 1/4, RAFT (`raft.model`)
+// BiDAStereo (models/core/bidastereo.py): `fnet` on the left and right frames at 1/4, RAFT (`raft.model`)
 // for the flows between consecutive right frames, then the coarse-to-fine cascade with
 // TFCL and the 3-D update block over the whole window.
 class BiDAStereo {
@@ -16,7 +16,7 @@ class BiDAStereo {
   // Intermediates for the tests (golden/bidastereo), at the padded size.
   struct Trace {
     ocl::Tensor leftFeatures, rightFeatures;   // (T,256,H/4,W/4)
-    ocl::Tensor flowsForward, flowsBackward;   // (T−1,2,H/4,W/4), SPEC §1 directions, ×0.25
+    ocl::Tensor flowsForward, flowsBackward;   // (T−1,2,H/4,W/4), docs/release-conventions.md#flow-directions, ×0.25
     CascadeProbe cascade;
   };
 

@@ -5,7 +5,7 @@
 namespace bidacl::net {
 using checkpoint::ParamScope;
 
-// `update_block.flow_head` (SPEC §3): Δ = conv2(ReLU(conv1(net))), Conv3d 3×3×3
+// `update_block.flow_head` (models/core/update.py, FlowHead3D): Δ = conv2(ReLU(conv1(net))), Conv3d 3×3×3
 // 128→256→2 over B,C,T,H,W (so each frame's update sees its neighbours' states).
 class FlowHead3D {
  public:

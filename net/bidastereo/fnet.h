@@ -3,7 +3,7 @@
 
 namespace bidacl::net {
 
-// BiDAStereo's `fnet` (SPEC §3): the BasicEncoder with instance norm, a stride-2 stem,
+// BiDAStereo's `fnet` (models/core/extractor.py, BasicEncoder): the BasicEncoder with instance norm, a stride-2 stem,
 // layer3 at stride 1 (features at 1/4), 256 channels, and residual blocks that always
 // project their skip. Normalises RGB 0..255 to 2·(x/255) − 1 as the release does.
 class Fnet {

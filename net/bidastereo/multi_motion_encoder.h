@@ -7,7 +7,7 @@
 namespace bidacl::net {
 using checkpoint::ParamScope;
 
-// BiDAStereo's `update_block.encoder` (SPEC §3): the motion encoder over the three
+// BiDAStereo's `update_block.encoder` (models/core/update.py, MultiMotionEncoder): the motion encoder over the three
 // correlation groups of TFCL, with the motion hidden state M carried across iterations
 // and aligned from the neighbouring frames.
 //   cor = ReLU(convc2(GELU(concat_m convc1(corr group m))))   (convc1 shared by the 3 groups)

@@ -8,7 +8,7 @@
 namespace bidacl::net {
 using checkpoint::ParamScope;
 
-// BiDAStereo's `update_block.gru` (SPEC §3): three separable GRU steps over B,C,T,H,W,
+// BiDAStereo's `update_block.gru` (models/core/update.py, SKSepConvGRU3D): three separable GRU steps over B,C,T,H,W,
 // horizontal (1,1,·), vertical (1,·,1), then along time (·,1,1):
 //   z = σ(Cz(hx)), r = σ(Cr(hx)), q = tanh(Cq(concat(r·h, x))), h = (1−z)·h + z·q
 // with hx = concat(h, x). Step 1's Cz and Cr are the large-kernel pair Conv3d (1,1,15),

@@ -5,7 +5,8 @@
 
 namespace bidacl::net {
 
-// BiDAStereo's triple-frame correlation (SPEC §3). For frame t the left features are
+// BiDAStereo's triple-frame correlation (models/core/corr.py, TFCL;
+// docs/release-conventions.md#bidastereo-context-and-tfcl). For frame t the left features are
 // correlated with three right maps: R[t], Rfwd[t] = A(R[t−1], flow_forward[t−1]) and
 // Rbwd[t] = A(R[t+1], flow_backward[t]) (R[t] itself at the ends), aligned at 1/4 and
 // average-pooled to the scale, each sampled at (x + disp_x, y) and correlated over a 1×9

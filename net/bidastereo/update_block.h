@@ -6,9 +6,9 @@
 
 namespace bidacl::net {
 
-// BiDAStereo's `update_block` (SPEC §3), shared by the three scales. One call of the
-// release's update block is motion() over the frames (in chunks), then update(); the
-// upsampling mask, only needed where a prediction is made, comes from mask().
+// BiDAStereo's `update_block` (models/core/update.py, MultiSequenceUpdateBlock3D), shared by the three
+// scales. One call of the release's update block is motion() over the frames (in chunks), then
+// update(); the upsampling mask, only needed where a prediction is made, comes from mask().
 class UpdateBlock {
  public:
   UpdateBlock(ocl::Runtime& rt, const ParamScope& scope);

@@ -3,7 +3,8 @@
 
 namespace bidacl::checkpoint {
 
-// What a state-dict entry is, from its key, as SPEC §7 counts parameters: running
+// What a state-dict entry is, from its key, as docs/release-conventions.md#parameter-counts
+// counts parameters: running
 // statistics and batch counters are state-dict entries but not learnable parameters.
 enum class ParamKind { Learnable, Statistic, Counter };
 

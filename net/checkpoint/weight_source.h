@@ -10,7 +10,7 @@ namespace bidacl::checkpoint {
 // One tensor a network declares while it builds its layers. Usually one key; several
 // when the state dict lists one module under several names (a residual block's `norm3`
 // that is also `downsample.1`): PyTorch loads them in order, so the LAST key's values
-// are the ones in effect (SPEC §5 "Shared details").
+// are the ones in effect (docs/release-conventions.md#shared-state-dict-keys).
 struct ParamSpec {
   std::vector<std::string> keys;
   ocl::Shape shape;  // {} for a 0-d tensor
@@ -18,8 +18,9 @@ struct ParamSpec {
   bool read = true;  // false: present in state dicts but never used (num_batches_tracked)
 };
 
-// Where a network's weights come from: a checkpoint, the deterministic recipe of
-// WEIGHTS.md, or a recorder that only notes what was declared (the model registry).
+// Where a network's weights come from: a checkpoint, the deterministic recipe
+// (docs/release-conventions.md#deterministic-weights), or a recorder that only notes what was declared
+// (the model registry).
 class WeightSource {
  public:
   virtual ~WeightSource() = default;

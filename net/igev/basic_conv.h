@@ -8,7 +8,8 @@
 namespace bidacl::net::igev {
 using checkpoint::ParamScope;
 
-// How one of IGEV's BasicConv blocks normalises (SPEC-IGEV §0): BasicConv's BatchNorm
+// How one of IGEV's BasicConv blocks normalises
+// (third_party/IGEV-Stereo/core/submodule.py): BasicConv's BatchNorm
 // (eval, folded into the convolution; its `bn.*` keys exist even where it is switched
 // off), BasicConv_IN's InstanceNorm (no keys), or nothing with the `bn.*` keys unused
 // (cost_agg.conv1_up).

@@ -6,7 +6,7 @@
 
 namespace bidacl::net::igev {
 
-// IGEV's feature maps of one image (SPEC-IGEV §2.2): [x4 48 @1/4, x8 64 @1/8,
+// IGEV's feature maps of one image (third_party/IGEV-Stereo/core/extractor.py, Feature): [x4 48 @1/4, x8 64 @1/8,
 // x16 192 @1/16, x32 160 @1/32].
 struct FeatureMaps {
   ocl::Tensor x4, x8, x16, x32;
@@ -19,7 +19,7 @@ struct BackboneTrace {
 };
 
 // `feature.`, class Feature: timm's MobileNetV2-1.0 stem and first six stages (grouped
-// as block0 … block4, SPEC-IGEV §2.1) and the up-sampling path deconv32_16, deconv16_8,
+// as block0 … block4, mobilenet_v2.h) and the up-sampling path deconv32_16, deconv16_8,
 // deconv8_4 (Conv2x_IN) and conv4 (BasicConv_IN).
 class Feature {
  public:

@@ -4,10 +4,10 @@
 
 namespace bidacl::net::igev {
 
-// `cost_agg.`, IGEV's hourglass(8) (SPEC-IGEV §4): three stride-2 BasicConv 3-D stages with
-// feature attention from the left image's f8, f16, f32, then two transposed-conv stages
-// that concatenate [up-sampled, skip] and aggregate (agg_0, agg_1), and conv1_up (no BN,
-// no activation) back to 8 channels at the input size: the geometry-encoding volume.
+// `cost_agg.`, IGEV's hourglass(8) (third_party/IGEV-Stereo/core/igev_stereo.py): three stride-2
+// BasicConv 3-D stages with feature attention from the left image's f8, f16, f32, then two
+// transposed-conv stages that concatenate [up-sampled, skip] and aggregate (agg_0, agg_1), and conv1_up
+// (no BN, no activation) back to 8 channels at the input size: the geometry-encoding volume.
 class Hourglass {
  public:
   Hourglass(ocl::Runtime& rt, const ParamScope& scope, int in);

@@ -8,7 +8,8 @@
 namespace bidacl::net::igev {
 using checkpoint::ParamScope;
 
-// The blocks of timm's mobilenetv2_100 (timm 0.5.4, SPEC-IGEV §2.1): every conv without
+// The blocks of timm's mobilenetv2_100 (timm 0.5.4,
+// timm/models/efficientnet_blocks.py and efficientnet_builder.py): every conv without
 // bias and followed by its own eval BatchNorm (folded in), ReLU6 activations.
 
 // timm's DepthwiseSeparableConv: conv_dw 3×3 depthwise + bn1 + ReLU6, conv_pw 1×1 + bn2

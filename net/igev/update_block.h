@@ -28,7 +28,7 @@ struct GruLevels {
 };
 
 // `update_block.`, IGEV's BasicMultiUpdateBlock with 3 GRU levels, slow_fast_gru off
-// (SPEC-IGEV §8): gru16, gru08, then the motion encoder and gru04, the disparity head
+// (third_party/IGEV-Stereo/core/update.py): gru16, gru08, then the motion encoder and gru04, the disparity head
 // (`disp_head.conv1/conv2`) and the mask features (`mask_feat_4.0`).
 class UpdateBlock {
  public:

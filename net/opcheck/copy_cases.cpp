@@ -73,8 +73,9 @@ std::vector<OpCase> copyCases() {
                      ops::transpose12(rt.queue(0), toDeviceView(rt, rng, x, 1, 1), out.view);
                      return out.check(rt.queue(0), ref::transposeAdjacent(x, 1));
                    }});
-  // The context split (SPEC §3): net = tanh(first half), inp = ReLU(second half), read
-  // from channel views of a batch of 2 and written into channel views of other tensors.
+  // The context split (docs/release-conventions.md#bidastereo-context-and-tfcl): net = tanh(first
+  // half), inp = ReLU(second half), read from channel views of a batch of 2 and written into channel
+  // views of other tensors.
   cases.push_back({"activation", "tanh/ReLU context split on views, batch 2", [](ocl::Runtime& rt, std::mt19937& rng) {
                      auto f = randomHost(rng, {2, 8, 7, 5}, -3, 3);
                      ocl::Tensor df = toDevice(rt, f);

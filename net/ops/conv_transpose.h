@@ -10,7 +10,7 @@ using ocl::Tensor;
 
 // PyTorch's ConvTranspose2d / ConvTranspose3d with kernel 4, stride 2, padding 1: the
 // exact ×2 up-sampling of every spatial (and, 3-D, frame) dimension that all of IGEV's
-// transposed convolutions are (SPEC-IGEV §0), with the bias and activation fused:
+// transposed convolutions are (docs/release-conventions.md#convolutions), with the bias and activation fused:
 //   out = act(convT(x) + bias).
 // x and out may be channel views (batch stride above the item); x must not share
 // elements with out.

@@ -6,7 +6,8 @@ using ocl::Events;
 using ocl::Queue;
 using ocl::Tensor;
 
-// IGEV-Stereo's group-wise correlation volume (SPEC-IGEV §3): left, right (N,C,H,W)
+// IGEV-Stereo's group-wise correlation volume (build_gwc_volume in
+// third_party/IGEV-Stereo/core/submodule.py): left, right (N,C,H,W)
 // (channel views allowed), C = groups · channels per group; out (N, groups, D, H, W)
 // dense, out[g][d][y][x] = mean over the group's channels of left(x) · right(x − d) for
 // x ≥ d and 0 for x < d.

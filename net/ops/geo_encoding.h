@@ -9,7 +9,7 @@ using ocl::Events;
 using ocl::Queue;
 using ocl::Tensor;
 
-// IGEV-Stereo's Combined_Geo_Encoding_Volume (SPEC-IGEV §7), radius 4, built once per
+// IGEV-Stereo's Combined_Geo_Encoding_Volume (third_party/IGEV-Stereo/core/geometry.py), radius 4, built once per
 // image pair: the geometry-encoding volume G (N, C, D, h, w) and its averages over index
 // pairs along D (level i: D/2^i entries), and the all-pairs row correlation of the match
 // features, Σ_c left·right NOT divided by √C, pooled along the right columns per level.

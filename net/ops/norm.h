@@ -14,8 +14,9 @@ using ocl::Tensor;
                          const Events& wait = {});
 
 // Batch norm normalising with the statistics of this call (BiDAStabilizer's SEA-RAFT,
-// SPEC §1): per channel over N×H×W, biased variance, then weight[c]·x̂ + bias[c] and the
-// epilogue. weight and bias hold C values. Views and aliasing as instanceNorm.
+// docs/release-conventions.md#normalisation): per channel over N×H×W, biased variance, then
+// weight[c]·x̂ + bias[c] and the epilogue. weight and bias hold C values. Views and aliasing as
+// instanceNorm.
 ::cl::Event batchNormBatchStats(Queue& q, const Tensor& x, const Tensor& weight, const Tensor& bias,
                                 const Tensor& out, Act act = Act::None, float eps = 1e-5f, const Events& wait = {});
 

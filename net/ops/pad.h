@@ -12,7 +12,7 @@ struct Padding {
   bool none() const { return left == 0 && right == 0 && top == 0 && bottom == 0; }
 };
 
-// InputPadder (SPEC §1, RAFT's 'sintel' mode): pad = ((H // d) + 1)·d − H) mod d, ⌊pad/2⌋
+// InputPadder, 'sintel' mode (docs/release-conventions.md#padding): pad = ((H // d) + 1)·d − H) mod d, ⌊pad/2⌋
 // on the top, the rest at the bottom; the same for W with left/right.
 Padding inputPadderPadding(int64_t h, int64_t w, int divisor);
 // in's shape grown by the padding in its last two dimensions.

@@ -8,7 +8,7 @@ using ocl::Tensor;
 
 // F.interpolate(x, size=out's H×W, mode='bilinear', align_corners) on every H×W plane
 // of an NCHW (or N,C,T,H,W) tensor, values multiplied by valueScale. align_corners=True
-// is the flow / disparity / hidden-state resize of the BiDA networks (SPEC §1, §3): a
+// is the flow / disparity / hidden-state resize of the BiDA networks (docs/release-conventions.md#resizing): a
 // flow going from 1/4 to 1/8 resolution uses valueScale 0.5. With align_corners=False
 // the ratio is in/out. x and out may be views.
 ::cl::Event resizeBilinear(Queue& q, const Tensor& x, const Tensor& out, bool alignCorners = true,

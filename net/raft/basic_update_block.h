@@ -5,8 +5,9 @@
 
 namespace bidacl::net::raft {
 
-// RAFT's BasicUpdateBlock (SPEC §5; SEA-RAFT has its own of the same name, hence the namespace): motion encoder, SepConvGRU on concat(inp, motion),
-// flow head; the upsampling mask on request (only the last iteration's is used).
+// RAFT's BasicUpdateBlock (third_party/RAFT/core/update.py; SEA-RAFT has its own of the same name,
+// hence the namespace): motion encoder, SepConvGRU on concat(inp, motion), flow head; the upsampling
+// mask on request (only the last iteration's is used).
 class BasicUpdateBlock {
  public:
   static constexpr int kHidden = 128, kContext = 128, kMotion = 128;

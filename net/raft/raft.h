@@ -10,7 +10,7 @@ namespace bidacl::net {
 // (linear memory; faster for large images at RAFT's iteration counts, net/ops/correlation.h).
 enum class RaftCorrelation { Auto, Volume, Features };
 
-// RAFT (large), BiDAStereo's flow network (SPEC §5): `fnet` BasicEncoder (instance) on
+// RAFT (large), BiDAStereo's flow network (third_party/RAFT/core/raft.py): `fnet` BasicEncoder (instance) on
 // both images, `cnet` BasicEncoder (batch, eval) on image 1, all-pairs correlation of 4
 // levels, radius 4, `update_block` iterated, ×8 convex upsampling.
 class Raft {

@@ -3,7 +3,7 @@
 
 namespace bidacl::net {
 
-// RAFT's SepConvGRU (SPEC §5): a GRU with 1×5 kernels (`convz1`, `convr1`, `convq1`), then
+// RAFT's SepConvGRU (third_party/RAFT/core/update.py): a GRU with 1×5 kernels (`convz1`, `convr1`, `convq1`), then
 // one with 5×1 kernels (`…2`), on the same input x.
 class SepConvGRU {
  public:

@@ -11,7 +11,7 @@ struct BasicEncoderConfig {
   Skip skip = Skip::Projection;
 };
 
-// RAFT's BasicEncoder (SPEC §4): conv1 7×7 3→64, norm1, ReLU; layer1 64 s1, layer2 96 s2,
+// RAFT's BasicEncoder (third_party/RAFT/core/extractor.py): conv1 7×7 3→64, norm1, ReLU; layer1 64 s1, layer2 96 s2,
 // layer3 128; conv2 1×1 128→outputDim. Keys `conv1`, `norm1`, `layer{1,2,3}.{0,1}`, `conv2`.
 // Input: images normalised to −1..1, N items (instance norm is per item, so batching the
 // two images of a pair is exact; for the batch kinds, see NormKind).

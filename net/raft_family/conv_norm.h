@@ -7,7 +7,7 @@
 namespace bidacl::net {
 using checkpoint::ParamScope;
 
-// How a RAFT-family encoder normalises after a convolution (SPEC §1, §4).
+// How a RAFT-family encoder normalises after a convolution (docs/release-conventions.md#normalisation).
 enum class NormKind {
   None,
   Instance,         // no affine, per item and channel over H×W: no state-dict keys

@@ -12,7 +12,7 @@ struct MotionEncoderDims {
   int corr, c1, c2, f1, f2;
 };
 
-// RAFT's BasicMotionEncoder (SPEC §4): cor = ReLU(convc2 3×3(ReLU(convc1 1×1(corr)))),
+// RAFT's BasicMotionEncoder (third_party/RAFT/core/update.py): cor = ReLU(convc2 3×3(ReLU(convc1 1×1(corr)))),
 // flo = ReLU(convf2 3×3(ReLU(convf1 7×7(flow)))), out = ReLU(conv 3×3(concat(cor, flo))),
 // motion = concat(out, flow).
 class BasicMotionEncoder {

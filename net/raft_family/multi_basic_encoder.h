@@ -11,8 +11,9 @@ namespace bidacl::net {
 // renamed them (`outputs04`, `outputs08`, `outputs16`).
 enum class MultiEncoderLayout { RaftStereo, Igev };
 
-// RAFT-Stereo's context network `cnet` (batch norm, eval), also IGEV-Stereo's (SPEC §5,
-// SPEC-IGEV §6), for n_downsample 2 and 3 GRU levels of 128: stride-1 stem conv1 7×7 3→64
+// RAFT-Stereo's context network `cnet` (batch norm, eval), also IGEV-Stereo's
+// (MultiBasicEncoder in third_party/RAFT-Stereo/core/extractor.py and
+// third_party/IGEV-Stereo/core/extractor.py), for n_downsample 2 and 3 GRU levels of 128: stride-1 stem conv1 7×7 3→64
 // + norm1 + ReLU, layer1 64 s1, layer2 96 s2, layer3 128 s2 → 1/4; two heads
 // [ResidualBlock 128, conv3×3] at 1/4; layer4 128 s2 → two such heads at 1/8; layer5 128 s2
 // → two plain conv3×3 heads at 1/16. Head 0 initialises the hidden

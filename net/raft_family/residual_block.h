@@ -9,14 +9,15 @@ namespace bidacl::net {
 // When a residual block projects its skip connection with `downsample` (conv 1×1 + norm).
 enum class Skip {
   Projection,  // RAFT, RAFT-Stereo, SEA-RAFT, IGEV's cnet: only for stride ≠ 1 or in ≠ out
-  Always,      // BiDAStereo's encoder (SPEC §3): always, even at stride 1 with equal channels
+  Always,      // BiDAStereo's encoder (models/core/extractor.py): always, even at stride 1 with equal channels
 };
 
-// RAFT's ResidualBlock (SPEC §4), also SEA-RAFT's ResNetFPN BasicBlock:
+// RAFT's ResidualBlock (third_party/RAFT/core/extractor.py), also SEA-RAFT's ResNetFPN BasicBlock:
 //   y = ReLU(n2(conv2(ReLU(n1(conv1_s(x)))))), out = ReLU(skip + y).
 // Norm keys are `<normPrefix>1/2/3` ("norm" in RAFT, "bn" in SEA-RAFT). Where the skip is
 // projected and the norm has state, the state dict lists that norm twice, as
-// `<normPrefix>3.*` and `downsample.1.*`: one module, loaded in that order (SPEC §5).
+// `<normPrefix>3.*` and `downsample.1.*`: one module, loaded in that order
+// (docs/release-conventions.md#shared-state-dict-keys).
 class ResidualBlock {
  public:
   ResidualBlock(ocl::Runtime& rt, const ParamScope& scope, int in, int out, int stride, NormKind norm,

@@ -7,7 +7,8 @@
 
 namespace bidacl::net {
 
-// RAFT-Stereo's BasicMultiUpdateBlock, release configuration (SPEC §5): 3 GRU levels of
+// RAFT-Stereo's BasicMultiUpdateBlock, release configuration
+// (third_party/RAFT-Stereo/core/update.py): 3 GRU levels of
 // 128 at 1/4, 1/8, 1/16 of the image (`gru08`, `gru16`, `gru32`, named after the
 // n_downsample 3 layout), updated coarse to fine each iteration; motion encoder on the
 // 1-D correlation; `flow_head` and `mask` on the finest state.

@@ -8,9 +8,9 @@
 
 namespace bidacl::net {
 
-// RAFT-Stereo, release configuration (SPEC §5): `fnet` BasicEncoder (instance, stride-1
-// stem) on both images → 1/4, `cnet` MultiBasicEncoder (batch, eval) on the left image,
-// `context_zqr_convs` once per call, 1-D correlation pyramid of 4 levels, radius 4,
+// RAFT-Stereo, release configuration (third_party/RAFT-Stereo/core/raft_stereo.py): `fnet` BasicEncoder
+// (instance, stride-1 stem) on both images → 1/4, `cnet` MultiBasicEncoder (batch, eval) on the left
+// image, `context_zqr_convs` once per call, 1-D correlation pyramid of 4 levels, radius 4,
 // `update_block` iterated, ×4 convex upsampling of the x-flow.
 class RaftStereo {
  public:

@@ -6,7 +6,7 @@
 
 namespace bidacl::net {
 
-// SEA-RAFT's BasicUpdateBlock (`update_block`, SPEC §5): the motion encoder, then two
+// SEA-RAFT's BasicUpdateBlock (`update_block`, third_party/SEA-RAFT/core/update.py): the motion encoder, then two
 // ConvNeXt blocks (`refine.0/1`) each replacing the hidden state from
 // concat(net, context, motion).
 class BasicUpdateBlock {

@@ -5,7 +5,7 @@
 namespace bidacl::net {
 using checkpoint::ParamScope;
 
-// SEA-RAFT's ConvNextBlock (`update_block.refine.<k>`, SPEC §5):
+// SEA-RAFT's ConvNextBlock (`update_block.refine.<k>`, third_party/SEA-RAFT/core/layer.py):
 //   u = LayerNorm_c(dwconv 7×7 depthwise(x)); v = x + gamma·pwconv2(GELU(pwconv1(u)));
 //   out = final 1×1(v).
 // pwconv1/2 are Linear layers on channels (1×1 convs here); gamma is folded into pwconv2.

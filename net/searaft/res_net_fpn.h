@@ -3,7 +3,7 @@
 
 namespace bidacl::net {
 
-// SEA-RAFT's ResNetFPN encoder (resnet18 layout, SPEC §5), its `cnet` (6 input channels:
+// SEA-RAFT's ResNetFPN encoder (resnet18 layout, third_party/SEA-RAFT/core/extractor.py), its `cnet` (6 input channels:
 // the image pair) and `fnet` (3): conv1 7×7 s2 + bn1 + ReLU; layer1 64 s1, layer2 128 s2,
 // layer3 256 s2 (BasicBlocks with norms `bn1/2/3`); final_conv 1×1 256→256, no norm.
 class ResNetFPN {

@@ -19,10 +19,11 @@ struct SeaRaftTrace {
   ocl::Tensor info;                // (1,4,H,W) the last info (mixture weights 2, log b 2)
 };
 
-// SEA-RAFT-S (SPEC §5): `cnet` ResNetFPN on the image pair, `init_conv`, `flow_head`,
+// SEA-RAFT-S (third_party/SEA-RAFT/core/raft.py): `cnet` ResNetFPN on the image pair, `init_conv`, `flow_head`,
 // `upsample_weight`, `fnet` ResNetFPN on each image, `update_block`, 4 iterations.
 // NormKind::BatchEval is the standalone network (eval mode); NormKind::BatchStatistics
-// is the copy inside BiDAStabilizer (normalised with each call's statistics, SPEC §1).
+// is the copy inside BiDAStabilizer (normalised with each call's statistics,
+// docs/release-conventions.md#normalisation).
 class SeaRaft {
  public:
   static constexpr int kMinSize = 64;  // the 4th correlation level needs 1/64 ≥ 1 pixel

@@ -14,7 +14,7 @@ std::vector<Option> networkOptions() {
       {"iters", true, "", "refinement iterations (default: 32 for raftstereo and igevstereo, 20 for bidastereo and raft, 4 for searaft)"},
       {"window", true, "", "frames per window (default: 50 for the stabilizer, 20 for bidastereo, where 0 = the whole sequence)"},
       {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems"},
-      {"deterministic-weights", false, "", "use the deterministic test weights (../shared/golden/WEIGHTS.md) instead of checkpoints"},
+      {"deterministic-weights", false, "", "use the parity tests' deterministic weights (docs/release-conventions.md), not checkpoints"},
   };
 }
 

@@ -48,7 +48,7 @@ struct EvalRow {
 struct EvalReport {
   EvalSetup setup;
   std::vector<EvalRow> rows;  // by method (setup order), then sequence index
-  // Per method: the frame-weighted mean over its sequences (SPEC §6), named by the
+  // Per method: the frame-weighted mean over its sequences (docs/release-conventions.md#averaging), named by the
   // method, frames = their total. Methods without rows are left out.
   std::vector<metrics::SequenceResult> summary() const;
 };

@@ -3,7 +3,7 @@
 
 namespace bidacl::metrics {
 
-// Host alignment A(x, f) (SPEC §1): bilinear sampling of each channel of src (C×H×W) at
+// Host alignment A(x, f) (docs/release-conventions.md#alignment): bilinear sampling of each channel of src (C×H×W) at
 // p + f(p), align_corners=True (pixel centres at 0..W−1), zeros outside — each of the four
 // neighbours outside the image contributes 0, as grid_sample(padding_mode=zeros) does.
 // flowU/flowV are the H×W x and y components; dst is C×H×W and must not alias src.

@@ -15,7 +15,7 @@ struct Sequence {
   double scaleFB;                      // f·B: depth = f·B / disparity
 };
 
-// Every metric of the release's eval_batch (SPEC §6), under its names and in its order
+// Every metric of the release's eval_batch (docs/release-conventions.md#metrics), under its names and in its order
 // (releaseMetricNames()). imageFlow is asked T−1 times (left frames t → t+1, for OPW/RTC),
 // depthFlow 2(T−1) times (TCM: per pair the prediction, then the GT). Needs T ≥ 2.
 MetricSet evaluateSequence(const Sequence& sequence, FlowSource& imageFlow, FlowSource& depthFlow);

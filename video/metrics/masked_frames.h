@@ -6,7 +6,7 @@
 namespace bidacl::metrics {
 
 // The per-frame maps the release's metrics work on, formed exactly as its evaluation
-// does (SPEC §6): the prediction p is first multiplied by round(M); then, with
+// does (docs/release-conventions.md#masking): the prediction p is first multiplied by round(M); then, with
 // b = [M > 0.5],  x = p·b,  y = |g|·b with NaN in y set to 0. Depth metrics convert
 // both first: D = f·B / max(d, 1e-10). Everything is float32 arithmetic, as in the release.
 // The inputs are T,1,H,W host tensors and are referenced, not copied.

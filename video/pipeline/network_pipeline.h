@@ -11,7 +11,7 @@ namespace bidacl::pipeline {
 
 // One frame as the host reads it: left and right (3, H, W) RGB 0..255, and for methods
 // that bring their own per-frame disparity (SGBM, the stabilize command) that
-// disparity (1, H, W), NEGATIVE as stereo networks output it (SPEC §1). Tensors a
+// disparity (1, H, W), NEGATIVE as stereo networks output it (docs/release-conventions.md#disparity-sign). Tensors a
 // method does not use stay empty.
 struct LoadedFrame {
   ref::HostTensor left, right, disparity;
@@ -25,8 +25,9 @@ using FrameLoader = std::function<LoadedFrame(int frame)>;
 struct FrameTensors {
   ocl::Tensor left, right, disparity, features;
 };
-// Flows of the pair of frames (f, f+1), in SPEC §1's directions: forward = flow(f+1 → f),
-// backward = flow(f → f+1), each (1, 2, h, w) at whatever size the temporal stage wants.
+// Flows of the pair of frames (f, f+1), in the directions of
+// docs/release-conventions.md#flow-directions: forward = flow(f+1 → f), backward = flow(f → f+1), each
+// (1, 2, h, w) at whatever size the temporal stage wants.
 struct PairTensors {
   ocl::Tensor forward, backward;
 };

@@ -12,7 +12,7 @@ namespace bidacl::pipeline {
 // Where a network's parameters come from, as the command line chose them.
 struct WeightChoice {
   std::string file;            // a checkpoint (.pth zip or .safetensors)
-  bool deterministic = false;  // the golden recipe (../shared/golden/WEIGHTS.md) instead of a file
+  bool deterministic = false;  // docs/release-conventions.md#deterministic-weights, not a file
   bool strict = true;          // false: load a checkpoint that does not fit exactly, listing the problems
   std::string option = "--weights";  // the option that names the file, for messages
 };

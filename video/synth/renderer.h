@@ -13,9 +13,9 @@ struct RenderedFrame {
   ref::HostTensor left, right;       // (3, H, W) RGB, 0..255, not quantised
   ref::HostTensor disparity;         // (1, H, W) x_left − x_right = fx·baseline / Z, pixels (0: no surface)
   ref::HostTensor occlusionStereo;   // (1, H, W) the left pixel is not visible in the right image
-  // flow(t → t+1) and flow(t → t−1) of the left camera (SPEC §1: pixel p of frame t is at
-  // p + flow in the other frame), (2, H, W), channel 0 = x. Empty at the last and the
-  // first frame respectively, like their occlusion maps.
+  // flow(t → t+1) and flow(t → t−1) of the left camera (docs/release-conventions.md#flow-directions:
+  // pixel p of frame t is at p + flow in the other frame), (2, H, W), channel 0 = x. Empty at the last
+  // and the first frame respectively, like their occlusion maps.
   ref::HostTensor flowForward, flowBackward;
   ref::HostTensor occlusionForward, occlusionBackward;  // (1, H, W)
 };

@@ -46,7 +46,7 @@ struct Object {
   Motion motion;
 };
 
-// Pinhole intrinsics in pixels; pixel centres at integer coordinates (SPEC §1), so the
+// Pinhole intrinsics in pixels; pixel centres at integer coordinates (docs/release-conventions.md#alignment), so the
 // ray of pixel (x, y) has direction ((x − cx)/fx, (y − cy)/fy, 1) in camera coordinates
 // (x right, y down, z forward).
 struct Intrinsics {
