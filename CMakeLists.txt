@@ -8,6 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# The main job builds the tool alone (-DBIDACL_TESTS=OFF), so it needs none of the test
+# packages (tools/setup versus tools/setup --test).
+option(BIDACL_TESTS "build the tests and benchmarks (tools/setup --test installs what they need)" ON)
 include(cmake/dependencies.cmake)
 
 # Kernel sources are compiled into the binary so the tool runs from any directory.
@@ -36,6 +39,8 @@ file(GLOB BIDACL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/video/cli/*.c
 add_executable(bidacl ${BIDACL_CLI_SOURCES})
 target_link_libraries(bidacl PRIVATE bidacl_core)
 
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(BIDACL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

@@ -1,5 +1,5 @@
 # Every dependency is a Debian 12 package; a missing one stops configuration with the
-# package to install (tools/setup installs them all).
+# package to install (tools/setup installs the tool's, tools/setup --test the tests' too).
 function(bidacl_require found package)
   if(NOT ${found})
     message(FATAL_ERROR "bidacl: missing dependency; install the Debian package '${package}' "
@@ -17,8 +17,10 @@ find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio calib3d vide
 bidacl_require(OpenCV_FOUND "libopencv-dev")
 find_package(Eigen3 QUIET NO_MODULE)
 bidacl_require(Eigen3_FOUND "libeigen3-dev")
-find_package(doctest QUIET)
-bidacl_require(doctest_FOUND "doctest-dev")
+if(BIDACL_TESTS)
+  find_package(doctest QUIET)
+  bidacl_require(doctest_FOUND "doctest-dev")
+endif()
 find_package(ZLIB QUIET)
 bidacl_require(ZLIB_FOUND "zlib1g-dev")
 find_package(Threads REQUIRED)

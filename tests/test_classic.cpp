@@ -71,8 +71,23 @@ TEST_CASE("SGBM recovers a constant disparity of a textured plane") {
     }
   CHECK(valid > 0.9 * total);
   CHECK(median(interior) == doctest::Approx(d).epsilon(0.02));
-  // Left of the search range nothing can be matched.
-  CHECK(r.valid.data[static_cast<size_t>(h / 2) * w + 2] == 0.f);
+  // The left border: a pixel at x ≥ d has its match in the right image, inside the
+  // search range (48) or not; one at x < d has none.
+  std::vector<float> border;
+  int borderValid = 0, borderTotal = 0;
+  for (int y = 8; y < h - 8; ++y)
+    for (int x = d + 4; x < 48; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      ++borderTotal;
+      if (r.valid.data[i] > 0.5f) {
+        ++borderValid;
+        border.push_back(r.disparity.data[i]);
+      }
+    }
+  CHECK(borderValid > 0.9 * borderTotal);
+  CHECK(median(border) == doctest::Approx(d).epsilon(0.02));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < d; ++x) CHECK(r.disparity.data[static_cast<size_t>(y) * w + x] <= x);
 }
 
 TEST_CASE("SGBM refuses mismatched or non-RGB inputs") {

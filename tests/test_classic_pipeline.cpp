@@ -188,7 +188,7 @@ TEST_CASE("the pipeline refuses what it cannot filter") {
                        doctest::Contains("needs at least 2 frames"), std::invalid_argument);
 }
 
-TEST_CASE("on a rendered sequence with ground truth the filter lowers TEPE and keeps EPE") {
+TEST_CASE("on a rendered sequence the filter has lower EPE and TEPE than its input, SGBM with holes filled") {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("bidacl-filter-synth-" + std::to_string(std::random_device{}()));
   synth::DatasetOptions data;
@@ -210,6 +210,7 @@ TEST_CASE("on a rendered sequence with ground truth the filter lowers TEPE and k
     std::mutex mutex;
     pipeline::ClassicOptions o;
     o.filter = filtered == 1;
+    o.fillHoles = true;
     pipeline::runClassic(test::runtime(), *source, o, [&](int f, const ref::HostTensor&, const ref::HostTensor& d) {
       std::lock_guard<std::mutex> lock(mutex);
       std::copy(d.data.begin(), d.data.end(), all.data.begin() + static_cast<size_t>(f) * H * W);
@@ -221,5 +222,5 @@ TEST_CASE("on a rendered sequence with ground truth the filter lowers TEPE and k
   fs::remove_all(dir);
   MESSAGE("synthetic: TEPE " << tepe[0] << " -> " << tepe[1] << ", EPE " << epe[0] << " -> " << epe[1]);
   CHECK(tepe[1] < 0.85 * tepe[0]);
-  CHECK(epe[1] <= 1.05 * epe[0]);
+  CHECK(epe[1] < epe[0]);
 }

@@ -15,6 +15,7 @@
 #include "video/output/camera.h"
 #include "video/output/colour_scale.h"
 #include "video/output/output_set.h"
+#include "video/output/panels.h"
 #include "tests/support.h"
 
 using namespace bidacl;
@@ -62,12 +63,23 @@ TEST_CASE("a run's outputs: every format, written from several threads, committe
   cv::VideoCapture video(tmp / "out/preview.mp4");
   REQUIRE(video.isOpened());
   CHECK(static_cast<int>(video.get(cv::CAP_PROP_FRAME_COUNT)) == T);
+  // The input (grey 128) on the left, then the map, then the colour bar.
+  cv::Mat frame;
+  REQUIRE(video.read(frame));
+  CHECK(frame.cols > 2 * W);
+  CHECK(std::abs(frame.at<cv::Vec3b>(H / 2, W / 2)[1] - 128) < 12);
+  // The slice: the input's row beside the map's, each frame several rows tall.
+  const int k = output::sliceRowsPerFrame(T), mapX = W + 4;
+  CHECK(k >= 4);
   const cv::Mat slice = cv::imread(tmp / "out/slice_row3.png");
-  CHECK(slice.rows == T);
-  CHECK(slice.cols == W);
-  // The right half (disparity 20 in every frame) has one colour in every frame.
-  CHECK(slice.at<cv::Vec3b>(0, W - 1) == slice.at<cv::Vec3b>(T - 1, W - 1));
-  CHECK(slice.at<cv::Vec3b>(0, 0) != slice.at<cv::Vec3b>(T - 1, 0));
+  CHECK(slice.rows == T * k);
+  CHECK(slice.rows >= 256);
+  CHECK(slice.cols > 2 * W);
+  CHECK(slice.at<cv::Vec3b>(T * k - 1, 0) == cv::Vec3b(128, 128, 128));
+  // The right half (disparity 20 in every frame) has one colour in every frame, below
+  // the panel's caption.
+  CHECK(slice.at<cv::Vec3b>(k - 1, mapX + W - 1) == slice.at<cv::Vec3b>(T * k - 1, mapX + W - 1));
+  CHECK(slice.at<cv::Vec3b>(k - 1, mapX) != slice.at<cv::Vec3b>(T * k - 1, mapX));
   std::ifstream ply(tmp / "out/cloud/frame0.ply", std::ios::binary);
   std::string line, vertices;
   while (std::getline(ply, line) && line != "end_header")

@@ -21,23 +21,30 @@ SgbmResult sgbm(const ref::HostTensor& left, const ref::HostTensor& right, const
   const int range = sgbmDisparityRange(l.cols, params);
   const int bs = params.blockSize;
   // OpenCV asserts (and, inside its worker threads, may abort) on images that cannot hold
-  // a block and the search range.
-  if (l.cols <= range + bs || l.rows < bs)
+  // a block.
+  if (l.cols <= bs || l.rows < bs)
     throw std::invalid_argument("sgbm: a " + std::to_string(l.cols) + "x" + std::to_string(l.rows) +
-                                " image is too small for a disparity range of " + std::to_string(range) +
-                                " with " + std::to_string(bs) + "-pixel blocks (width must exceed " +
-                                std::to_string(range + bs) + ")");
+                                " image is too small for " + std::to_string(bs) + "-pixel blocks (width must exceed " +
+                                std::to_string(bs) + ")");
+  // OpenCV searches only pixels x ≥ range (it leaves the left border invalid). Both images
+  // are padded on the left by the range, so a pixel at x is searched over every d: those
+  // with d ≤ x match real pixels, those with d > x match the padding, which is a
+  // mirror of the border (so textured content does not match it) and is refused below.
+  cv::Mat lp, rp;
+  cv::copyMakeBorder(l, lp, 0, 0, range, 0, cv::BORDER_REFLECT_101);
+  cv::copyMakeBorder(r, rp, 0, 0, range, 0, cv::BORDER_REFLECT_101);
   // P1/P2 as OpenCV's documentation suggests for one channel; 3WAY is its fastest mode.
   auto matcher = cv::StereoSGBM::create(0, range, bs, 8 * bs * bs, 32 * bs * bs, 1, 63, 10, 100, 2,
                                         cv::StereoSGBM::MODE_SGBM_3WAY);
   cv::Mat fixed;
-  matcher->compute(l, r, fixed);
+  matcher->compute(lp, rp, fixed);
   SgbmResult out{ref::HostTensor({1, l.rows, l.cols}), ref::HostTensor({1, l.rows, l.cols})};
   for (int y = 0; y < l.rows; ++y)
     for (int x = 0; x < l.cols; ++x) {
-      const short v = fixed.at<short>(y, x);  // disparity × 16; negative = invalid
+      const short v = fixed.at<short>(y, x + range);  // disparity × 16; negative = invalid
       const size_t i = static_cast<size_t>(y) * l.cols + x;
-      if (v > 0) {
+      // A match in the padding (d > x) is a point outside the right image: not a match.
+      if (v > 0 && v <= 16 * x) {
         out.disparity.data[i] = v / 16.f;
         out.valid.data[i] = 1.f;
       }

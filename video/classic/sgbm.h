@@ -6,7 +6,8 @@ namespace bidacl::classic {
 // Semi-global block matching (OpenCV StereoSGBM) as the weight-free per-frame method.
 struct SgbmResult {
   ref::HostTensor disparity;  // (1, H, W) positive pixels; 0 where invalid
-  ref::HostTensor valid;      // (1, H, W) 1 = matched, 0 = invalid (occluded, no texture, border)
+  ref::HostTensor valid;      // (1, H, W) 1 = matched, 0 = invalid (occluded, no texture, or a
+                              // disparity that would put the point outside the right image)
 };
 
 struct SgbmParams {

@@ -33,11 +33,13 @@ struct Gathered {
   }
 };
 
-ref::HostTensor runClassicMethod(const MethodContext& context, input::StereoSource& source, bool filter) {
-  refuseWeights(context, filter ? "sgbm+filter" : "sgbm");
+ref::HostTensor runClassicMethod(const MethodContext& context, input::StereoSource& source, const char* name,
+                                 bool filter, bool fillHoles) {
+  refuseWeights(context, name);
   Gathered out(source);
   pipeline::ClassicOptions options;
   options.filter = filter;
+  options.fillHoles = fillHoles;
   pipeline::runClassic(context.runtime(), source, options, out.sink(context));
   return std::move(out.all);
 }
@@ -63,10 +65,12 @@ ref::HostTensor runNetworkMethod(const MethodContext& context, input::StereoSour
 const std::vector<Method>& methods() {
   static const std::vector<Method> all = [] {
     std::vector<Method> m = {
-        {"sgbm", "OpenCV StereoSGBM per frame (weight-free)",
-         [](const MethodContext& c, input::StereoSource& s) { return runClassicMethod(c, s, false); }},
+        {"sgbm", "OpenCV StereoSGBM per frame, invalid pixels 0 (weight-free)",
+         [](const MethodContext& c, input::StereoSource& s) { return runClassicMethod(c, s, "sgbm", false, false); }},
+        {"sgbm+fill", "SGBM with its holes filled, the filter's input (weight-free)",
+         [](const MethodContext& c, input::StereoSource& s) { return runClassicMethod(c, s, "sgbm+fill", false, true); }},
         {"sgbm+filter", "SGBM with the bidirectional alignment filter (weight-free)",
-         [](const MethodContext& c, input::StereoSource& s) { return runClassicMethod(c, s, true); }},
+         [](const MethodContext& c, input::StereoSource& s) { return runClassicMethod(c, s, "sgbm+filter", true, false); }},
     };
     for (const auto& network : pipeline::networkMethods())
       m.push_back({network.name, network.summary, [&network](const MethodContext& c, input::StereoSource& s) {

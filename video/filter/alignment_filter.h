@@ -4,12 +4,14 @@
 namespace bidacl::filter {
 
 // Parameters of the bidirectional alignment filter (kernels/alignment_filter.cl). The
-// defaults were chosen on synthetic sequences (bidacl synth, seed 7, 3 × 12 frames at
-// 160×320, SGBM + DIS): EPE 1.66 → 1.25 and TEPE 0.74 → 0.39 against raw SGBM; stronger
-// settings gain little there but gate moving edges less.
+// defaults were chosen on `bidacl synth` seeds 6–15 (256×512, 10 frames; SGBM + DIS),
+// never on seeds 1–5, which the README's table reports: against its own input (SGBM,
+// holes filled) EPE 1.425 → 1.284 and TEPE 1.184 → 0.506 there, lower on every one of
+// the ten. A wider edge gate (5 px rather than 3) lets more of the past through; wider
+// still, or a weaker photometric gate, raised EPE on some sequences.
 struct FilterParams {
   float decay = 0.9f;     // confidence carried per frame (bounds how far the past reaches)
-  float edgePx = 3.0f;    // a departure from the measurement beyond max(edgePx, edgeRel·d)
+  float edgePx = 5.0f;    // a departure from the measurement beyond max(edgePx, edgeRel·d)
   float edgeRel = 0.05f;  //   counts as a moving edge and stops the propagation
   float fbSigma = 3.0f;   // forward–backward flow disagreement (pixels) that halves trust ≈ 1.2σ
   float maxConf = 8.0f;   // cap on the state's confidence (keeps it responsive)

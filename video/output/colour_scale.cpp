@@ -57,7 +57,7 @@ std::vector<unsigned char> ColourScale::colourise(const ref::HostTensor& d) cons
     }
   cv::Mat colour;
   cv::applyColorMap(grey, colour, cv::COLORMAP_TURBO);
-  colour.setTo(cv::Scalar(0, 0, 0), invalid);
+  colour.setTo(cv::Scalar(128, 128, 128), invalid);  // neutral: no colour of the scale
   return std::vector<unsigned char>(colour.data, colour.data + colour.total() * 3);
 }
 

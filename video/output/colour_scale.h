@@ -16,7 +16,7 @@ class ColourScale {
   // The range in effect (the fixed one, or from the histogram).
   std::pair<double, double> range() const;
   // Colour-maps a (1, H, W) map with the video's range (OpenCV TURBO, 8-bit BGR);
-  // non-positive or non-finite values (invalid) are black.
+  // non-positive or non-finite values (invalid) are neutral grey.
   std::vector<unsigned char> colourise(const ref::HostTensor& disparity) const;
 
  private:

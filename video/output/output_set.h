@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <opencv2/core.hpp>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -18,10 +19,12 @@ struct OutputOptions {
   bool npy = false;       // disparity.npy: every frame stacked, (T, H, W) float32 (assembled at the end)
   bool depth = false;     // depth/<name>.pfm: metres, from `camera`
   Camera camera;
-  bool preview = false;   // preview.mp4: one colour scale for the whole video
+  bool preview = false;   // preview.mp4: input beside disparity, one colour scale for the whole video, a colour bar
+                          // (depth in m when `depth`), the frame number, invalid pixels grey
   double previewFps = 10;
   double rangeLow = 0, rangeHigh = 0;  // fixed colour range when low < high, else percentiles 1–99
-  std::vector<int> sliceRows;          // slice_row<r>.png: row r of every frame stacked over time
+  std::vector<int> sliceRows;          // slice_row<r>.png: row r of every frame stacked over time,
+                                       // beside the input's row, each frame output::sliceRowsPerFrame px tall
   bool confidence = false;             // confidence/<name>.png: per-pixel confidence, 8-bit (255 = 1)
   bool ply = false;                    // cloud/<name>.ply
   double plyEdgeThreshold = 0.05;
@@ -45,6 +48,9 @@ class OutputSet {
   // Without PFM outputs, the preview and the stack read the frames back from a cache.
   bool needsCache() const;
   std::string framePath(int index) const;
+  std::string leftPath(int index) const;
+  void writePreview(double depthScale);
+  void writeSlice(size_t k, double depthScale);
   OutputOptions options_;
   int frames_, height_, width_;
   io::OutputDir dir_;
@@ -53,6 +59,7 @@ class OutputSet {
   std::vector<bool> written_;
   std::vector<std::string> names_;
   std::vector<std::vector<float>> sliceData_;  // per row: frames × width
+  std::vector<cv::Mat> sliceInput_;            // per row: the input's row of each frame, frames × width BGR
 };
 
 }  // namespace bidacl::output

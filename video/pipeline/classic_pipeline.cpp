@@ -13,7 +13,7 @@ namespace {
 // One frame from its SGBM to its last use: the host results (DIS flows and the sink
 // need the left image) and, when filtering, their device copies.
 struct Frame {
-  ref::HostTensor left, disparity, valid;  // disparity: filled when filtering, raw otherwise
+  ref::HostTensor left, disparity, valid;  // disparity: filled when filtering or asked to, raw otherwise
   ocl::Tensor img, meas, validDevice;
 };
 // The pair (f, f+1): flow(f+1 → f) and flow(f → f+1) on the device.
@@ -88,7 +88,7 @@ class ClassicRunner {
       frameNode[f] = g.addHost("stereo " + std::to_string(f), "sgbm", {}, [this, frame, f] {
         auto [l, r] = read(f);
         auto m = classic::sgbm(l, r);
-        frame->disparity = o_.filter ? classic::fillInvalid(m.disparity, m.valid) : std::move(m.disparity);
+        frame->disparity = o_.filter || o_.fillHoles ? classic::fillInvalid(m.disparity, m.valid) : std::move(m.disparity);
         frame->valid = std::move(m.valid);
         frame->left = std::move(l);
         if (!o_.filter) return;

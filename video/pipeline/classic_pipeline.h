@@ -12,11 +12,12 @@
 
 namespace bidacl::pipeline {
 
-// The weight-free methods: "sgbm" (OpenCV StereoSGBM per frame, invalid pixels 0) and
-// "sgbm+filter" (SGBM with its holes filled, DIS flows both ways, and the
-// bidirectional alignment filter).
+// The weight-free methods: "sgbm" (OpenCV StereoSGBM per frame, invalid pixels 0, or
+// filled as classic::fillInvalid fills them) and "sgbm+filter" (SGBM with its holes
+// filled, DIS flows both ways, and the bidirectional alignment filter).
 struct ClassicOptions {
   bool filter = true;
+  bool fillHoles = false;  // without the filter: fill SGBM's holes as the filter's input is
   filter::FilterParams params;
   classic::DisPreset flowPreset = classic::DisPreset::Medium;
   // Frames are processed in chunks; the backward pass of a chunk starts `lookahead`
