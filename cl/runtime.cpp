@@ -1,5 +1,7 @@
 #include "cl/runtime.h"
 
+#include <stdexcept>
+
 namespace bidacl::ocl {
 
 size_t roundUp(size_t n, size_t multiple) { return (n + multiple - 1) / multiple * multiple; }
@@ -7,7 +9,19 @@ size_t roundUp(size_t n, size_t multiple) { return (n + multiple - 1) / multiple
 void Queue::flush() { check(queue.flush(), "clFlush", "", runtime->device().name); }
 void Queue::finish() { check(queue.finish(), "clFinish", "", runtime->device().name); }
 
+namespace {
+std::logic_error argCountError(const std::string& kernel, cl_uint expected, const std::string& bound) {
+  return std::logic_error("kernel '" + kernel + "' takes " + std::to_string(expected) + " arguments, " + bound +
+                          " were bound");
+}
+}  // namespace
+
+void Kernel::checkArgCount(cl_uint bound) const {
+  if (bound != entry_->numArgs) throw argCountError(entry_->name, entry_->numArgs, std::to_string(bound));
+}
+
 void Kernel::setArg(cl_uint index, size_t size, const void* value) const {
+  if (index >= entry_->numArgs) throw argCountError(entry_->name, entry_->numArgs, "more");
   check(clSetKernelArg(entry_->kernel(), index, size, value), "clSetKernelArg", entry_->name,
         entry_->device);
 }
@@ -65,6 +79,9 @@ Kernel Runtime::kernel(const std::string& program, const std::string& name, cons
   check(err, "clCreateKernel", name + " (program " + program + ")", device_.name);
   entry->name = name;
   entry->device = device_.name;
+  // Queried once per kernel: every launch then checks what it bound against it.
+  check(clGetKernelInfo(entry->kernel(), CL_KERNEL_NUM_ARGS, sizeof(cl_uint), &entry->numArgs, nullptr),
+        "clGetKernelInfo", name, device_.name);
   kernels_.emplace(key, entry);
   return Kernel(entry);
 }

@@ -55,10 +55,16 @@ class RecordLaunches {
   std::vector<LaunchRecord>* previous_;
 };
 
+// A struct a kernel takes by value. Specialise to true beside static_asserts that pin
+// the struct's size and offsets to those of its OpenCL C declaration.
+template <class T>
+struct IsKernelStruct : std::false_type {};
+
 // A kernel of one built program. Arguments are bound in order at launch; a Tensor
-// binds two arguments, its buffer and its element offset (int). Launches of one
-// kernel object from several threads are serialised, since OpenCL kernel arguments
-// are shared state.
+// binds two arguments, its buffer and its element offset (int). The number bound must
+// be the kernel's (CL_KERNEL_NUM_ARGS), else the launch throws std::logic_error before
+// anything is enqueued. Launches of one kernel object from several threads are
+// serialised, since OpenCL kernel arguments are shared state.
 class Kernel {
  public:
   Kernel() = default;
@@ -71,6 +77,7 @@ class Kernel {
     std::vector<DeviceBuffer*> used;
     cl_uint index = 0;
     (bind(index, waits, used, args), ...);
+    checkArgCount(index);
     return enqueue(q, global, local, waits, used);
   }
 
@@ -80,10 +87,14 @@ class Kernel {
     ::cl::Kernel kernel;
     std::string name;
     std::string device;
+    cl_uint numArgs = 0;
     std::mutex mutex;
   };
   explicit Kernel(std::shared_ptr<Entry> e) : entry_(std::move(e)) {}
 
+  // Throws std::logic_error unless `bound` is the kernel's argument count; setArg
+  // throws it for an index past the count.
+  void checkArgCount(cl_uint bound) const;
   void setArg(cl_uint index, size_t size, const void* value) const;
   void bind(cl_uint& index, Events& waits, std::vector<DeviceBuffer*>& used, const Tensor& t) const {
     cl_mem mem = t.buffer()();
@@ -95,8 +106,9 @@ class Kernel {
   }
   template <class T>
   void bind(cl_uint& index, Events&, std::vector<DeviceBuffer*>&, const T& v) const {
-    static_assert(std::is_same_v<T, cl_int> || std::is_same_v<T, cl_float> || std::is_same_v<T, cl_uint>,
-                  "kernel scalars are cl_int, cl_uint or cl_float: cast explicitly");
+    static_assert(std::is_same_v<T, cl_int> || std::is_same_v<T, cl_float> || std::is_same_v<T, cl_uint> ||
+                      IsKernelStruct<T>::value,
+                  "kernel scalars are cl_int, cl_uint or cl_float (cast explicitly), structs IsKernelStruct");
     setArg(index++, sizeof(T), &v);
   }
   ::cl::Event enqueue(Queue& q, Range global, Range local, const Events& waits,

@@ -4,6 +4,22 @@
 #define CTENSOR(name) __global const float* name##_base, int name##_off
 #define PTR(name) (name##_base + name##_off)
 
+// Convolution geometry, passed by value (mirrored in net/ops/conv_core.h, whose
+// static_asserts pin the layout: ints only, so no padding on either side).
+// conv_images: n items of t images of c channels of h×w pixels; item i starts at i·ns,
+// channel c at c·cs, image t at t·ts (elements, from the tensor's offset).
+typedef struct {
+  int n, c, t, h, w;
+  int ns, cs, ts;
+} conv_images;
+// Kernel, strides and zero padding over (t, h, w), and the groups.
+typedef struct {
+  int kt, kh, kw;
+  int st, sh, sw;
+  int pt, ph, pw;
+  int groups;
+} conv_geometry;
+
 inline float gelu_erf(float x) { return 0.5f * x * (1.0f + erf(x * 0.70710678118654752f)); }
 inline float sigmoid_f(float x) { return 1.0f / (1.0f + exp(-x)); }
 inline float leaky01(float x) { return x > 0.0f ? x : 0.1f * x; }

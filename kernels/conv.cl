@@ -4,10 +4,12 @@
 // All blocking parameters and the kernel size are build options so that every loop
 // below unrolls and folds (a CPU wants VW=16; a GPU VW=1 and a larger work-group).
 //
-// Geometry (set by the host, which folds 2-D and 3-D convs onto it): input image
-// (n, t) of an N,C,T,H,W tensor starts at n·in_ns + t·in_ts, channel c adds c·in_cs,
-// rows are W apart. KT > 1 convolves over t as well (3×3×3, frame stride ST); the host
-// maps other 3-D kernels onto 2-D ones over suitable images.
+// Geometry (common.cl's conv_images and conv_geometry, set by the host, which folds 2-D
+// and 3-D convs onto them): input image (n, t) of an N,C,T,H,W tensor starts at
+// n·in_ns + t·in_ts, channel c adds c·in_cs, rows are W apart. The kernel size and
+// strides are build options here; the geometry's copies of them go unread. KT > 1
+// convolves over t as well (3×3×3, frame stride ST); the host maps other 3-D kernels
+// onto 2-D ones over suitable images.
 //
 // Weights are packed by the host as [O/OB][C][KT][KH][KW][OB] (zero-padded in O), the
 // bias as [O/OB·OB]. DEPTHWISE: output channel o reads input channel o only (OB = 1).
@@ -242,10 +244,11 @@ __attribute__((always_inline)) inline void accumulate(vec acc[RB][OB], const __g
   }
 }
 
-__kernel void conv_direct(CTENSOR(x), int in_ns, int in_cs, int in_ts, int C, int T, int H, int W,
-                          CTENSOR(w), CTENSOR(bias),
-                          TENSOR(out), int out_ns, int out_cs, int out_ts, int O, int To, int Ho, int Wo,
-                          CTENSOR(res), int res_ns, int pt, int ph, int pw, int nob, int nyb) {
+__kernel void conv_direct(CTENSOR(x), conv_images xi, CTENSOR(w), CTENSOR(bias), TENSOR(out), conv_images oi,
+                          CTENSOR(res), int res_ns, conv_geometry g, int nob, int nyb) {
+  const int in_ns = xi.ns, in_cs = xi.cs, in_ts = xi.ts, C = xi.c, T = xi.t, H = xi.h, W = xi.w;
+  const int out_ns = oi.ns, out_cs = oi.cs, out_ts = oi.ts, O = oi.c, To = oi.t, Ho = oi.h, Wo = oi.w;
+  const int pt = g.pt, ph = g.ph, pw = g.pw;
 #if OB_FAST
   const int ob = get_global_id(0), x0 = get_global_id(1) * VW, z = get_global_id(2);
   const int y0 = (z % nyb) * RB, nt = z / nyb;

@@ -88,6 +88,22 @@ TEST_CASE("an OpenCL launch error names the call, the kernel and the device") {
   }
 }
 
+TEST_CASE("a launch that binds too few or too many arguments is refused before it runs") {
+  auto& rt = test::runtime();
+  auto k = rt.kernel("elementwise", "fill");  // (out, out_off, out_ns, item, value): 5 arguments
+  ocl::Tensor t(rt, {1, 4});
+  t.upload(rt.queue(0), std::vector<float>(4, 2.f));
+  CHECK_THROWS_WITH_AS(k.launch(rt.queue(0), ocl::Range(4), ocl::Range(1), {}, t, cl_int(4), cl_int(4)),
+                       doctest::Contains("kernel 'fill' takes 5 arguments, 4 were bound"), std::logic_error);
+  CHECK_THROWS_WITH_AS(
+      k.launch(rt.queue(0), ocl::Range(4), ocl::Range(1), {}, t, cl_int(4), cl_int(4), cl_float(1), cl_int(0)),
+      doctest::Contains("kernel 'fill' takes 5 arguments, more were bound"), std::logic_error);
+  // Nothing ran, and the kernel still launches with the right arguments.
+  CHECK(t.download(rt.queue(0)) == std::vector<float>(4, 2.f));
+  k.launch(rt.queue(0), ocl::Range(4), ocl::Range(1), {}, t, cl_int(4), cl_int(4), cl_float(1));
+  CHECK(t.download(rt.queue(0)) == std::vector<float>(4, 1.f));
+}
+
 TEST_CASE("empty and mismatched shapes are refused") {
   auto& rt = test::runtime();
   CHECK_THROWS_AS(ocl::Tensor(rt, {1, 0, 4}), std::invalid_argument);

@@ -6,7 +6,7 @@ namespace bidacl::opcheck {
 
 std::vector<OpCase> allCases() {
   std::vector<OpCase> all;
-  for (auto* list : {&elementwiseCases, &convCases, &warpCases, &correlationCases, &convexUpsampleCases, &normCases,
+  for (auto* list : {&elementwiseCases, &convCases, &convTiledCases, &warpCases, &correlationCases, &convexUpsampleCases, &normCases,
                      &poolCases, &resizeCases, &padCases, &softmaxCases, &copyCases, &alignmentFilterCases,
                      &costVolumeCases}) {
     auto cases = (*list)();

@@ -43,6 +43,7 @@ std::vector<OpCase> padCases();
 std::vector<OpCase> softmaxCases();
 std::vector<OpCase> copyCases();
 std::vector<OpCase> convCases();
+std::vector<OpCase> convTiledCases();
 std::vector<OpCase> costVolumeCases();
 
 // Helpers for writing cases.

@@ -1,5 +1,7 @@
 #include "net/ops/conv.h"
 
+#include <array>
+
 #include "net/ops/shape_check.h"
 
 namespace bidacl::ops {
@@ -60,35 +62,98 @@ ConvImages images(const char* op, int64_t n, int64_t c, int64_t t, int64_t h, in
 
 int64_t strideOf(const Tensor* t, int64_t dense) { return t ? t->batchStride() : dense; }
 
-ConvGeometry geometry2d(const ref::HostTensor& w, const Conv2dOptions& o, bool flat) {
-  ConvGeometry g;
-  g.groups = o.groups;
-  if (flat) return g;
-  g.kh = static_cast<int>(w.dim(2));
-  g.kw = static_cast<int>(w.dim(3));
-  g.sh = o.sh;
-  g.sw = o.sw;
-  g.ph = o.ph;
-  g.pw = o.pw;
-  return g;
-}
-
-Conv2dOptions resolved(Conv2dOptions o, const ref::HostTensor& w) {
-  o.ph = padOr(o.ph, w.dim(2));
-  o.pw = padOr(o.pw, w.dim(3));
-  return o;
+// The (t, h, w) extents of an NCHW or N,C,T,H,W shape.
+std::array<int64_t, 3> spatial(const ocl::Shape& s) {
+  return s.size() == 4 ? std::array<int64_t, 3>{1, s[2], s[3]} : std::array<int64_t, 3>{s[2], s[3], s[4]};
 }
 }  // namespace
 
+// Picks how the kernel folds onto the kernels' (t, h, w) geometry (see ConvLayer).
+ConvLayer::Setup ConvLayer::setup(const char* op, const ref::HostTensor& w, Dims d, int groups) {
+  const int rank = static_cast<int>(w.shape.size());
+  Setup s{op, rank, d, Fold::Images, {}};
+  for (int i = 0; i < 3; ++i) {
+    s.d.k[i] = i + rank < 5 ? 1 : asInt(w.dim(i + rank - 3), op);
+    s.d.p[i] = padOr(d.p[i], s.d.k[i]);
+  }
+  const int* k = s.d.k;
+  const int* p = s.d.p;
+  const bool strided = d.s[0] != 1 || d.s[1] != 1 || d.s[2] != 1;
+  const bool spatialPoint = !strided && k[1] == 1 && k[2] == 1 && p[1] == 0 && p[2] == 0;
+  const bool framePoint = !strided && k[0] == 1 && p[0] == 0;
+  s.g.groups = groups;
+  if (spatialPoint && framePoint) {
+    s.fold = Fold::Flat;
+  } else if (spatialPoint) {
+    s.fold = Fold::TimePlane;
+    s.g.kh = k[0];
+    s.g.ph = p[0];
+  } else {
+    s.g.kt = k[0];
+    s.g.kh = k[1];
+    s.g.kw = k[2];
+    s.g.pt = p[0];
+    s.g.ph = p[1];
+    s.g.pw = p[2];
+    s.g.st = d.s[0];
+    s.g.sh = d.s[1];
+    s.g.sw = d.s[2];
+  }
+  return s;
+}
+
+ConvLayer::ConvLayer(ocl::Runtime& rt, const char* op, int rank, const ref::HostTensor& weight,
+                     const ref::HostTensor& bias, Dims d, int groups, std::optional<ConvPlan> plan)
+    : ConvLayer(rt, weight, bias, setup(op, checkedWeight(weight, rank, op), d, groups), plan) {}
+
+ConvLayer::ConvLayer(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias, Setup s,
+                     std::optional<ConvPlan> plan)
+    : in_(asInt(weight.dim(1) * s.g.groups, s.op)),
+      out_(asInt(weight.dim(0), s.op)),
+      s_(s),
+      core_(rt, s.op, out_, in_, s.g, weight.data, checkedBias(bias, out_, s.op), plan) {}
+
+ocl::Shape ConvLayer::outputShape(const ocl::Shape& in) const {
+  require(static_cast<int>(in.size()) == s_.rank, s_.op,
+          std::string("input must be ") + (s_.rank == 4 ? "NCHW" : "N,C,T,H,W") + ", got " + ocl::shapeString(in));
+  const auto x = spatial(in);
+  ocl::Shape out = {in[0], out_};
+  for (int i = 3 - (s_.rank - 2); i < 3; ++i) out.push_back(outSize(s_.op, x[i], s_.d.k[i], s_.d.s[i], s_.d.p[i]));
+  return out;
+}
+
+ConvLayer::Folded ConvLayer::fold(const ocl::Shape& in, const Tensor* x, const Tensor* out) const {
+  const char* op = s_.op;
+  const auto view = [&](const ocl::Shape& shape, const Tensor* tensor) {
+    const auto [t, h, w] = spatial(shape);
+    const int64_t n = shape[0], c = shape[1], ns = strideOf(tensor, c * t * h * w), cs = t * h * w;
+    switch (s_.fold) {
+      case Fold::Flat: return images(op, n, c, 1, 1, t * h * w, ns, cs, 0);
+      case Fold::TimePlane: return images(op, n, c, 1, t, h * w, ns, cs, 0);
+      case Fold::Images: break;
+    }
+    return images(op, n, c, t, h, w, ns, cs, h * w);
+  };
+  return {view(in, x), view(outputShape(in), out)};
+}
+
+ConvPlan ConvLayer::plan(const ocl::Shape& input) const {
+  const Folded f = fold(input, nullptr, nullptr);
+  return core_.plan(f.x, f.out);
+}
+
+::cl::Event ConvLayer::forward(Queue& q, const Tensor& x, const Tensor& out, Act act, const Tensor* residual,
+                               const Events& wait) const {
+  requireRank(s_.op, x, s_.rank, "input");
+  checkForward(s_.op, x, out, residual, s_.rank, in_, outputShape(x.shape()));
+  const Folded f = fold(x.shape(), &x, &out);
+  return core_.run(q, x, f.x, out, f.out, act, residual, residual ? asInt(residual->batchStride(), s_.op) : 0,
+                   wait);
+}
+
 Conv2d::Conv2d(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias, Conv2dOptions opt)
-    : in_(asInt(checkedWeight(weight, 4, "Conv2d").dim(1) * opt.groups, "Conv2d")),
-      out_(asInt(weight.dim(0), "Conv2d")),
-      kh_(asInt(weight.dim(2), "Conv2d")),
-      kw_(asInt(weight.dim(3), "Conv2d")),
-      opt_(resolved(opt, weight)),
-      flat_(kh_ == 1 && kw_ == 1 && opt_.sh == 1 && opt_.sw == 1 && opt_.ph == 0 && opt_.pw == 0),
-      core_(rt, "Conv2d", out_, in_, geometry2d(weight, opt_, flat_), weight.data, checkedBias(bias, out_, "Conv2d"),
-            opt.plan) {}
+    : ConvLayer(rt, "Conv2d", 4, weight, bias, {{1, 1, 1}, {1, opt.sh, opt.sw}, {0, opt.ph, opt.pw}}, opt.groups,
+                opt.plan) {}
 
 Conv2d Conv2d::fromLinear(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias,
                           std::optional<ConvPlan> plan) {
@@ -99,108 +164,8 @@ Conv2d Conv2d::fromLinear(ocl::Runtime& rt, const ref::HostTensor& weight, const
   return Conv2d(rt, ref::HostTensor({weight.dim(0), weight.dim(1), 1, 1}, weight.data), bias, o);
 }
 
-ocl::Shape Conv2d::outputShape(const ocl::Shape& in) const {
-  require(in.size() == 4, "Conv2d", "input must be NCHW, got " + ocl::shapeString(in));
-  return {in[0], out_, outSize("Conv2d", in[2], kh_, opt_.sh, opt_.ph),
-          outSize("Conv2d", in[3], kw_, opt_.sw, opt_.pw)};
-}
-
-Conv2d::Folded Conv2d::fold(const ocl::Shape& in, const Tensor* x, const Tensor* out) const {
-  const ocl::Shape os = outputShape(in);
-  const int64_t n = in[0], c = in[1], h = in[2], w = in[3], ho = os[2], wo = os[3];
-  const char* op = "Conv2d";
-  Folded f;
-  f.x = images(op, n, c, 1, flat_ ? 1 : h, flat_ ? h * w : w, strideOf(x, c * h * w), h * w, 0);
-  f.out = images(op, n, out_, 1, flat_ ? 1 : ho, flat_ ? ho * wo : wo, strideOf(out, out_ * ho * wo), ho * wo, 0);
-  return f;
-}
-
-ConvPlan Conv2d::plan(const ocl::Shape& input) const { return core_.plan(fold(input, nullptr, nullptr).out.h); }
-
-::cl::Event Conv2d::forward(Queue& q, const Tensor& x, const Tensor& out, Act act, const Tensor* residual,
-                            const Events& wait) const {
-  requireRank("Conv2d", x, 4, "input");
-  checkForward("Conv2d", x, out, residual, 4, in_, outputShape(x.shape()));
-  const Folded f = fold(x.shape(), &x, &out);
-  return core_.run(q, x, f.x, out, f.out, act, residual,
-                   residual ? asInt(residual->batchStride(), "Conv2d") : 0, wait);
-}
-
-// Picks how a 3-D kernel folds onto the kernels' (t, h, w) geometry (see Conv3d).
-Conv3d::Setup Conv3d::setup(const ref::HostTensor& w, const Conv3dOptions& o) {
-  Setup s{};
-  for (int i = 0; i < 3; ++i) s.k[i] = asInt(w.dim(2 + i), "Conv3d");
-  s.s[0] = o.st;
-  s.s[1] = o.sh;
-  s.s[2] = o.sw;
-  s.p[0] = padOr(o.pt, s.k[0]);
-  s.p[1] = padOr(o.ph, s.k[1]);
-  s.p[2] = padOr(o.pw, s.k[2]);
-  const bool strided = o.st != 1 || o.sh != 1 || o.sw != 1;
-  const bool spatialPoint = !strided && s.k[1] == 1 && s.k[2] == 1 && s.p[1] == 0 && s.p[2] == 0;
-  const bool framePoint = !strided && s.k[0] == 1 && s.p[0] == 0;
-  if (spatialPoint && framePoint) {
-    s.fold = Fold::Flat;
-  } else if (spatialPoint) {
-    s.fold = Fold::TimePlane;
-    s.g.kh = s.k[0];
-    s.g.ph = s.p[0];
-  } else {
-    s.fold = framePoint ? Fold::Images : Fold::Full;
-    s.g.kt = s.k[0];
-    s.g.kh = s.k[1];
-    s.g.kw = s.k[2];
-    s.g.pt = s.p[0];
-    s.g.ph = s.p[1];
-    s.g.pw = s.p[2];
-    s.g.st = s.s[0];
-    s.g.sh = s.s[1];
-    s.g.sw = s.s[2];
-  }
-  return s;
-}
-
 Conv3d::Conv3d(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias, Conv3dOptions opt)
-    : Conv3d(rt, weight, bias, opt, setup(checkedWeight(weight, 5, "Conv3d"), opt)) {}
-
-Conv3d::Conv3d(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias, Conv3dOptions opt,
-               Setup s)
-    : in_(asInt(weight.dim(1), "Conv3d")),
-      out_(asInt(weight.dim(0), "Conv3d")),
-      s_(s),
-      core_(rt, "Conv3d", out_, in_, s.g, weight.data, checkedBias(bias, out_, "Conv3d"), opt.plan) {}
-
-ocl::Shape Conv3d::outputShape(const ocl::Shape& in) const {
-  require(in.size() == 5, "Conv3d", "input must be N,C,T,H,W, got " + ocl::shapeString(in));
-  return {in[0], out_, outSize("Conv3d", in[2], s_.k[0], s_.s[0], s_.p[0]),
-          outSize("Conv3d", in[3], s_.k[1], s_.s[1], s_.p[1]), outSize("Conv3d", in[4], s_.k[2], s_.s[2], s_.p[2])};
-}
-
-Conv3d::Folded Conv3d::fold(const ocl::Shape& in, const Tensor* x, const Tensor* out) const {
-  const ocl::Shape os = outputShape(in);
-  const char* op = "Conv3d";
-  const auto view = [&](int64_t n, int64_t c, int64_t t, int64_t h, int64_t w, const Tensor* tensor) {
-    const int64_t ns = strideOf(tensor, c * t * h * w), cs = t * h * w;
-    switch (s_.fold) {
-      case Fold::Flat: return images(op, n, c, 1, 1, t * h * w, ns, cs, 0);
-      case Fold::TimePlane: return images(op, n, c, 1, t, h * w, ns, cs, 0);
-      case Fold::Images:
-      case Fold::Full: break;
-    }
-    return images(op, n, c, t, h, w, ns, cs, h * w);
-  };
-  return {view(in[0], in[1], in[2], in[3], in[4], x), view(os[0], os[1], os[2], os[3], os[4], out)};
-}
-
-ConvPlan Conv3d::plan(const ocl::Shape& input) const { return core_.plan(fold(input, nullptr, nullptr).out.h); }
-
-::cl::Event Conv3d::forward(Queue& q, const Tensor& x, const Tensor& out, Act act, const Tensor* residual,
-                            const Events& wait) const {
-  requireRank("Conv3d", x, 5, "input");
-  checkForward("Conv3d", x, out, residual, 5, in_, outputShape(x.shape()));
-  const Folded f = fold(x.shape(), &x, &out);
-  return core_.run(q, x, f.x, out, f.out, act, residual,
-                   residual ? asInt(residual->batchStride(), "Conv3d") : 0, wait);
-}
+    : ConvLayer(rt, "Conv3d", 5, weight, bias, {{1, 1, 1}, {opt.st, opt.sh, opt.sw}, {opt.pt, opt.ph, opt.pw}}, 1,
+                opt.plan) {}
 
 }  // namespace bidacl::ops

@@ -24,22 +24,14 @@ struct Conv2dOptions {
   Conv2dOptions& forcePlan(ConvPlan p) { plan = p; return *this; }
 };
 
-// A 2-D convolution layer on NCHW tensors with its weights on the device.
-//   out = act(conv(x) + bias + residual)
-// which covers RAFT's residual blocks (ReLU(skip + y): residual before the activation)
-// and ResidualBlockNoBN (x + conv2(…): act None). x, out and residual may be channel
-// views (batch stride above C·H·W), so concats are written and slices read in place;
-// residual may be out itself; x must not share elements with out.
-// A Linear(in, out) on channels (NHWC in PyTorch, e.g. SEA-RAFT's pwconv) is this conv
-// with kernel 1×1: fromLinear takes the (out, in) weight as it is.
-class Conv2d {
+// What Conv2d and Conv3d share: a convolution over (t, h, w), 2-D ones with t of size 1,
+// folded onto the kernels' geometry (ConvCore). At stride 1, kernels (1,kh,kw) run as
+// 2-D convs over the N·T images, (kt,1,1) as a (kt,1) conv over each channel's
+// T×(H·W) plane, 1×1(×1) ones over one image of all pixels per channel, others (3×3×3)
+// over t as well; strided ones (IGEV's hourglass: 3×3×3 stride 2) always over t, h
+// and w.
+class ConvLayer {
  public:
-  // weight (O, C/groups, kh, kw), bias (O) or empty: PyTorch layout.
-  Conv2d(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias = {},
-         Conv2dOptions opt = {});
-  static Conv2d fromLinear(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias = {},
-                           std::optional<ConvPlan> plan = std::nullopt);
-
   ocl::Shape outputShape(const ocl::Shape& input) const;
   // The path and blocking a forward on this input shape uses.
   ConvPlan plan(const ocl::Shape& input) const;
@@ -49,15 +41,51 @@ class Conv2d {
   int inChannels() const { return in_; }
   int outChannels() const { return out_; }
 
+ protected:
+  // Kernel size, stride and padding over (t, h, w); padding −1 is k//2.
+  struct Dims {
+    int k[3], s[3], p[3];
+  };
+  // weight (O, C/groups, k…) of the tensors' rank (4: Conv2d, 5: Conv3d), bias (O) or empty.
+  ConvLayer(ocl::Runtime& rt, const char* op, int rank, const ref::HostTensor& weight, const ref::HostTensor& bias,
+            Dims d, int groups, std::optional<ConvPlan> plan);
+
  private:
+  enum class Fold { Flat, Images, TimePlane };
+  struct Setup {
+    const char* op;
+    int rank;
+    Dims d;
+    Fold fold;
+    ConvGeometry g;
+  };
   struct Folded {
     ConvImages x, out;
   };
+  static Setup setup(const char* op, const ref::HostTensor& weight, Dims d, int groups);
+  ConvLayer(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias, Setup s,
+            std::optional<ConvPlan> plan);
   Folded fold(const ocl::Shape& in, const Tensor* x, const Tensor* out) const;
-  int in_, out_, kh_, kw_;
-  Conv2dOptions opt_;
-  bool flat_;  // 1×1, stride 1, no padding: one image of H·W pixels per channel
+  int in_, out_;
+  Setup s_;
   ConvCore core_;
+};
+
+// A 2-D convolution layer on NCHW tensors with its weights on the device.
+//   out = act(conv(x) + bias + residual)
+// which covers RAFT's residual blocks (ReLU(skip + y): residual before the activation)
+// and ResidualBlockNoBN (x + conv2(…): act None). x, out and residual may be channel
+// views (batch stride above C·H·W), so concats are written and slices read in place;
+// residual may be out itself; x must not share elements with out.
+// A Linear(in, out) on channels (NHWC in PyTorch, e.g. SEA-RAFT's pwconv) is this conv
+// with kernel 1×1: fromLinear takes the (out, in) weight as it is.
+class Conv2d : public ConvLayer {
+ public:
+  // weight (O, C/groups, kh, kw), bias (O) or empty: PyTorch layout.
+  Conv2d(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias = {},
+         Conv2dOptions opt = {});
+  static Conv2d fromLinear(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias = {},
+                           std::optional<ConvPlan> plan = std::nullopt);
 };
 
 struct Conv3dOptions {
@@ -70,39 +98,11 @@ struct Conv3dOptions {
 };
 
 // A 3-D convolution on N,C,T,H,W tensors, with the same epilogue and views as Conv2d.
-// At stride 1, kernels (1,kh,kw) run as 2-D convs over the N·T images, (kt,1,1) as a
-// (kt,1) conv over each channel's T×(H·W) plane, others (3×3×3) over t as well; strided
-// ones (IGEV's hourglass: 3×3×3 stride 2) always over t, h and w.
-class Conv3d {
+class Conv3d : public ConvLayer {
  public:
   // weight (O, C, kt, kh, kw), bias (O) or empty.
   Conv3d(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias = {},
          Conv3dOptions opt = {});
-
-  ocl::Shape outputShape(const ocl::Shape& input) const;
-  ConvPlan plan(const ocl::Shape& input) const;
-  ::cl::Event forward(Queue& q, const Tensor& x, const Tensor& out, Act act = Act::None,
-                      const Tensor* residual = nullptr, const Events& wait = {}) const;
-
-  int inChannels() const { return in_; }
-  int outChannels() const { return out_; }
-
- private:
-  enum class Fold { Flat, Images, TimePlane, Full };
-  struct Setup {
-    int k[3], s[3], p[3];
-    Fold fold;
-    ConvGeometry g;
-  };
-  struct Folded {
-    ConvImages x, out;
-  };
-  static Setup setup(const ref::HostTensor& weight, const Conv3dOptions& opt);
-  Conv3d(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias, Conv3dOptions opt, Setup s);
-  Folded fold(const ocl::Shape& in, const Tensor* x, const Tensor* out) const;
-  int in_, out_;
-  Setup s_;
-  ConvCore core_;
 };
 
 }  // namespace bidacl::ops

@@ -1,4 +1,7 @@
 #pragma once
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,23 +16,25 @@ namespace bidacl::ops {
 // h×w pixels; item i starts at i·ns, channel c at c·cs, image t at t·ts (elements,
 // from the tensor's offset). Conv2d and Conv3d fold their tensors onto this, e.g. a
 // 1×1 conv sees one image of H·W pixels per channel, a (k,1,1) 3-D conv a (k,1) conv
-// over the T×(H·W) plane of each channel.
+// over the T×(H·W) plane of each channel. Passed by value as common.cl's conv_images.
 struct ConvImages {
-  int n = 1, c = 1, t = 1, h = 1, w = 1;
-  int ns = 0, cs = 0, ts = 0;
+  cl_int n = 1, c = 1, t = 1, h = 1, w = 1;
+  cl_int ns = 0, cs = 0, ts = 0;
 };
 
-// Kernel, strides and zero padding over (t, h, w) of a folded convolution.
+// Kernel, strides and zero padding over (t, h, w) of a folded convolution, and its
+// groups: common.cl's conv_geometry.
 struct ConvGeometry {
-  int kt = 1, kh = 1, kw = 1;
-  int st = 1, sh = 1, sw = 1;
-  int pt = 0, ph = 0, pw = 0;
-  int groups = 1;
-  int outSize(int in, int k, int s, int p) const { return (in + 2 * p - k) / s + 1; }
+  cl_int kt = 1, kh = 1, kw = 1;
+  cl_int st = 1, sh = 1, sw = 1;
+  cl_int pt = 0, ph = 0, pw = 0;
+  cl_int groups = 1;
 };
 
 // The device half of a convolution layer: weights packed for its plan, the bias, and
-// the launch over folded images.
+// the launch over folded images. On a CPU (or with a forced plan) the plan is fixed per
+// layer; on a GPU-typed device it is chosen per shape class (conv_tuner.h), and the
+// weights are packed for a plan on its first launch.
 class ConvCore {
  public:
   // weight: PyTorch layout (O, C/groups, kt, kh, kw) flattened; bias: O values or empty.
@@ -37,8 +42,8 @@ class ConvCore {
            const std::vector<float>& weight, const std::vector<float>& bias, std::optional<ConvPlan> forced);
 
   const ConvGeometry& geometry() const { return g_; }
-  // The plan a launch producing outH folded rows uses.
-  ConvPlan plan(int outH) const { return fitRows(plan_, outH); }
+  // The plan a launch from xi to oi uses.
+  ConvPlan plan(const ConvImages& xi, const ConvImages& oi) const;
   // out = act(conv(x) + bias + res); res (optional) is laid out like out except for
   // its item stride resNs.
   ::cl::Event run(ocl::Queue& q, const ocl::Tensor& x, const ConvImages& xi, const ocl::Tensor& out,
@@ -46,14 +51,42 @@ class ConvCore {
                   const ocl::Events& wait) const;
 
  private:
+  // A GPU's plan for this launch's shape class (conv_tuner.h).
+  ConvPlan choose(const ConvImages& xi, const ConvImages& oi, Act act, bool hasRes) const;
+  // The weights as plan p reads them: blocked by its ob (direct) or PyTorch's layout.
+  const ocl::Tensor& weightsFor(const ConvPlan& p) const;
+  ::cl::Event launch(ocl::Queue& q, const ConvPlan& p, const ocl::Tensor& x, const ConvImages& xi,
+                     const ocl::Tensor& out, const ConvImages& oi, Act act, const ocl::Tensor* res, int resNs,
+                     const ocl::Events& wait) const;
+  // Seconds one launch of plan p takes on this shape, on scratch tensors (the tuner's
+  // measurement).
+  double time(const ConvPlan& p, const ConvImages& xi, const ConvImages& oi, Act act, bool hasRes) const;
+
+  ocl::Runtime* rt_;
   std::string op_;
-  int outChannels_;
+  int outChannels_, cin_;
   ConvGeometry g_;
-  ConvPlan plan_;
-  ocl::Tensor weight_, bias_;
+  std::optional<ConvPlan> fixed_;  // the layer's one plan, or none: chosen per shape
+  ocl::Tensor bias_;
+  // The packings made so far, by the direct path's ob (0: PyTorch's layout), and the
+  // PyTorch-layout weights they are made from (kept only where plans follow shapes).
+  // Shared by copies of the layer.
+  struct Packings {
+    std::mutex mutex;
+    std::vector<float> host;
+    std::map<int, ocl::Tensor> device;
+  };
+  std::shared_ptr<Packings> weights_;
 };
 
 // Whether two tensors share any element (views of one buffer may interleave by item).
 bool sharesElements(const ocl::Tensor& a, const ocl::Tensor& b);
 
 }  // namespace bidacl::ops
+
+namespace bidacl::ocl {
+template <>
+struct IsKernelStruct<ops::ConvImages> : std::true_type {};
+template <>
+struct IsKernelStruct<ops::ConvGeometry> : std::true_type {};
+}  // namespace bidacl::ocl

@@ -1,6 +1,7 @@
 #include "net/ops/conv_plan.h"
 
 #include <algorithm>
+#include <sstream>
 
 namespace bidacl::ops {
 namespace {
@@ -21,11 +22,15 @@ const char* pathName(ConvPlan::Path p) {
     case ConvPlan::Path::Direct: return "direct";
     case ConvPlan::Path::Depthwise: return "depthwise";
     case ConvPlan::Path::Generic: return "generic";
+    case ConvPlan::Path::Tiled: return "tiled";
   }
   return "?";
 }
 
 std::string ConvPlan::describe() const {
+  if (path == Path::Tiled)
+    return "tiled m" + std::to_string(tile.m) + " n" + std::to_string(tile.n) + " r" + std::to_string(tile.rm) + "x" +
+           std::to_string(tile.rn);
   if (path == Path::Generic) return std::string(pathName(path)) + " l" + std::to_string(local);
   return std::string(pathName(path)) + " vw" + std::to_string(vw) + " ob" + std::to_string(ob) + " rb" +
          std::to_string(rb) + " l" + std::to_string(local) + (obFast ? " obfast" : "") +
@@ -79,6 +84,54 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s) {
   const int accumulators = s.kt > 1 ? 8 : 16;
   p.ob = std::min(accumulators, pow2AtLeast(s.outChannels));
   p.rb = std::max(1, accumulators / p.ob);
+  return p;
+}
+
+namespace {
+ConvPlan tiled(int m, int n, int rm, int rn) {
+  ConvPlan p;
+  p.path = ConvPlan::Path::Tiled;
+  p.tile = {m, n, rm, rn};
+  return p;
+}
+}  // namespace
+
+size_t tiledLocalBytes(const ConvTile& t) { return sizeof(float) * kTiledDepth * (t.m + t.n); }
+
+std::vector<ConvPlan> gpuCandidates(const ConvShape& s, size_t maxWorkGroup, size_t localBytes) {
+  std::vector<ConvPlan> c = {choosePlan("GPU", s)};
+  // Wide layers, many pixels per channel (narrow layers), few pixels, and the largest
+  // register block; each satisfies conv_tiled.cl's divisibility rules.
+  for (const ConvPlan& t : {tiled(64, 64, 4, 4), tiled(128, 16, 8, 2), tiled(32, 32, 2, 2), tiled(128, 64, 8, 4)})
+    if (static_cast<size_t>(t.tile.workGroup()) <= maxWorkGroup && tiledLocalBytes(t.tile) <= localBytes)
+      c.push_back(t);
+  return c;
+}
+
+ConvPlan gpuDefault(const std::vector<ConvPlan>& candidates, const ConvShape& s, int64_t outPixels) {
+  const int64_t reduction = static_cast<int64_t>(s.inChannels) * s.kt * s.kh * s.kw;
+  const bool reused = reduction >= 64 && s.outChannels / s.groups >= 16 && outPixels >= 64;
+  if (reused && candidates.size() > 1 && candidates[0].path != ConvPlan::Path::Depthwise) return candidates[1];
+  return candidates[0];
+}
+
+std::string encodePlan(const ConvPlan& p) {
+  std::ostringstream o;
+  o << static_cast<int>(p.path) << ' ' << p.vw << ' ' << p.ob << ' ' << p.rb << ' ' << p.local << ' '
+    << (p.obFast ? 1 : 0) << ' ' << p.prefetch << ' ' << p.tile.m << ' ' << p.tile.n << ' ' << p.tile.rm << ' '
+    << p.tile.rn;
+  return o.str();
+}
+
+std::optional<ConvPlan> parsePlan(const std::string& line) {
+  std::istringstream in(line);
+  int path = -1, obFast = 0;
+  ConvPlan p;
+  in >> path >> p.vw >> p.ob >> p.rb >> p.local >> obFast >> p.prefetch >> p.tile.m >> p.tile.n >> p.tile.rm >>
+      p.tile.rn;
+  if (!in || path < 0 || path > static_cast<int>(ConvPlan::Path::Tiled)) return std::nullopt;
+  p.path = static_cast<ConvPlan::Path>(path);
+  p.obFast = obFast != 0;
   return p;
 }
 
