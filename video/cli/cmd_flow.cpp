@@ -1,9 +1,5 @@
 #include <filesystem>
-#include <functional>
-#include <memory>
 
-#include "net/raft/raft.h"
-#include "net/searaft/sea_raft.h"
 #include "video/cli/args.h"
 #include "video/cli/commands.h"
 #include "video/cli/network_options.h"
@@ -13,8 +9,7 @@
 #include "video/io/frame_list.h"
 #include "video/io/image.h"
 #include "video/io/output_dir.h"
-#include "video/pipeline/network_pipeline.h"
-#include "video/pipeline/network_weights.h"
+#include "video/pipeline/flow_run.h"
 
 namespace bidacl::cli {
 namespace {
@@ -33,31 +28,13 @@ std::vector<Option> options() {
   return o;
 }
 
-using Flow = std::function<ocl::Tensor(ocl::Queue&, const ocl::Tensor&, const ocl::Tensor&)>;
-
-// The flow network as a function of two (1,3,H,W) frames, kept alive by the returned holder.
-Flow flowNetwork(ocl::Runtime& rt, const std::string& method, const pipeline::WeightChoice& weights, int iters,
-                 std::shared_ptr<const void>& holder) {
-  if (method == "searaft") {
-    std::shared_ptr<const net::SeaRaft> net = pipeline::loadNetwork<net::SeaRaft>(rt, weights, "searaft");
-    holder = net;
-    return [net, iters](ocl::Queue& q, const ocl::Tensor& a, const ocl::Tensor& b) { return net->forward(q, a, b, iters); };
-  }
-  if (method == "raft") {
-    std::shared_ptr<const net::Raft> net = pipeline::loadNetwork<net::Raft>(rt, weights, "raft");
-    holder = net;
-    return [net, iters](ocl::Queue& q, const ocl::Tensor& a, const ocl::Tensor& b) { return net->forward(q, a, b, iters); };
-  }
-  throw std::invalid_argument("--method '" + method + "' is not a flow method (searaft, raft)");
-}
-
 int run(const std::vector<std::string>& argv) {
   Args args("flow", options(), argv);
   for (const char* required : {"left", "out"})
     if (!args.has(required)) throw std::invalid_argument(std::string("--") + required + " is required");
   const std::string method = args.get("method");
-  const int iters = args.has("iters") ? args.getInt("iters") : method == "raft" ? 20 : 4;
-  if (iters < 1) throw std::invalid_argument("--iters must be at least 1, got " + args.get("iters"));
+  const int iters = args.has("iters") ? args.getInt("iters") : 0;
+  if (args.has("iters") && iters < 1) throw std::invalid_argument("--iters must be at least 1, got " + args.get("iters"));
   const auto frames = io::listFrames(args.get("left"));
   const int T = static_cast<int>(frames.size());
   if (T < 2) throw std::runtime_error(args.get("left") + " holds " + std::to_string(T) + " frame; optical flow needs at least 2");
@@ -65,16 +42,6 @@ int run(const std::vector<std::string>& argv) {
   const int H = static_cast<int>(first.shape[1]), W = static_cast<int>(first.shape[2]);
   ocl::Runtime rt(args.get("device"));
   if (args.has("max-memory")) rt.pool().setLimit(static_cast<size_t>(args.getDouble("max-memory") * 1e6));
-  std::shared_ptr<const void> holder;
-  const Flow flow = flowNetwork(rt, method, {args.get("weights"), args.flag("deterministic-weights"), !args.flag("non-strict"), "--weights"},
-                                iters, holder);
-  pipeline::NetworkStages stages;
-  stages.usesRight = false;
-  stages.pairKind = method;
-  stages.plan = pipeline::pairGroups(T, 4);
-  stages.pair = [flow](ocl::Queue& q, const pipeline::FrameTensors& a, const pipeline::FrameTensors& b) {
-    return pipeline::PairTensors{flow(q, b.left, a.left), flow(q, a.left, b.left)};
-  };
   const pipeline::FrameLoader load = [&](int f) {
     pipeline::LoadedFrame frame;
     frame.left = io::readRgb(frames[f]);
@@ -88,13 +55,14 @@ int run(const std::vector<std::string>& argv) {
   std::filesystem::create_directory(out.path("forward"));
   std::filesystem::create_directory(out.path("backward"));
   Progress progress(method, T - 1, args.flag("quiet"));
-  pipeline::NetworkRunOptions o;
-  o.pairs = [&](int f, const ref::HostTensor& ahead, const ref::HostTensor& behind) {
+  const pipeline::PairSink pairs = [&](int f, const ref::HostTensor& ahead, const ref::HostTensor& behind) {
     io::writeFlo(out.path("forward/" + io::stem(frames[f]) + ".flo"), ahead);
     io::writeFlo(out.path("backward/" + io::stem(frames[f + 1]) + ".flo"), behind);
     progress.advance();
   };
-  const auto report = pipeline::runNetwork(rt, H, W, load, stages, o);
+  const pipeline::FlowSettings settings{
+      method, {args.get("weights"), args.flag("deterministic-weights"), !args.flag("non-strict"), "--weights"}, iters};
+  const auto report = pipeline::runFlow(rt, T, H, W, load, settings, pairs);
   progress.done();
   out.commit();
   reportRun(args, "flow " + method, report);

@@ -1,5 +1,5 @@
-#include <algorithm>
 #include <cstdio>
+#include <memory>
 
 #include "cl/runtime.h"
 #include "video/cli/args.h"
@@ -8,19 +8,14 @@
 #include "video/cli/progress.h"
 #include "video/cli/run_options.h"
 #include "video/pipeline/network_methods.h"
+#include "video/pipeline/run_method.h"
 
 namespace bidacl::cli {
 namespace {
 
-std::string methodList() {
-  std::string list = "sgbm, sgbm+filter";
-  for (const auto& m : pipeline::networkMethods()) list += std::string(", ") + m.name;
-  return list;
-}
-
 std::vector<Option> options() {
   std::vector<Option> o = {
-      {"method", true, "sgbm+filter", "one of: " + methodList() + " (listed below)"},
+      {"method", true, "sgbm+filter", "one of: " + pipeline::methodNames() + " (listed below)"},
       {"chunk", true, "20", "frames per chunk of the filter (device memory is bounded by chunk + look-ahead)"},
       {"lookahead", true, "10", "frames past a chunk where its backward pass starts"},
       {"causal", false, "", "live mode: emit each frame once --lookahead later frames are in"},
@@ -30,75 +25,37 @@ std::vector<Option> options() {
   return o;
 }
 
-int runClassic(const Args& args, const std::string& method, ocl::Runtime& rt, input::StereoSource& source,
-               InputSize original, const output::OutputOptions& settings) {
-  for (const auto& o : networkOptions())
-    if (args.has(o.name)) throw std::invalid_argument(method + " is weight-free: --" + o.name + " is for the network methods");
-  pipeline::ClassicOptions o;
-  o.filter = method == "sgbm+filter";
-  o.chunk = args.getInt("chunk");
-  o.lookahead = args.getInt("lookahead");
-  o.causal = args.flag("causal");
-  // A device that runs out of memory gets the run again with half the chunk, down to one
-  // frame; the outputs start over, so nothing of the failed attempt is kept.
-  while (true) {
-    output::OutputSet outputs(settings, source.frameCount(), original.height, original.width);
-    o.confidence = confidenceSink(outputs, source, original);
-    Progress progress(method, source.frameCount(), args.flag("quiet"));
-    try {
-      const auto report = pipeline::runClassic(rt, source, o, resizingSink(outputs, source, original, progress));
-      progress.done();
-      outputs.finish();
-      reportRun(args, method, report);
-      return 0;
-    } catch (const std::exception& e) {
-      if (!pipeline::isOutOfMemory(e) || o.chunk <= 1 || !o.filter) throw;
-      o.chunk /= 2;
-      o.lookahead = std::min(o.lookahead, o.chunk);
-      std::fprintf(stderr, "bidacl run: the device ran out of memory; retrying with --chunk %d --lookahead %d\n",
-                   o.chunk, o.lookahead);
-      rt.pool().trim();
-    }
-  }
-}
-
-int runNetworkMethod(const Args& args, const pipeline::NetworkMethod& method, ocl::Runtime& rt,
-                     input::StereoSource& source, InputSize original, const output::OutputOptions& settings) {
-  for (const char* classic : {"chunk", "lookahead", "causal"})
-    if (args.has(classic)) throw std::invalid_argument(std::string("--") + classic + " is for sgbm+filter; " + method.name + " takes --window");
-  if (settings.confidence) throw std::invalid_argument("--confidence is available for sgbm and sgbm+filter only");
-  auto network = networkSettings(args);
-  if (network.iters == 0) network.iters = method.defaultIters;
-  const int window = network.window >= 0 ? network.window : method.defaultWindow;
-  const auto built = method.build(rt, network);
-  const auto load = built->loader(source);
-  const int T = source.frameCount(), H = source.height(), W = source.width();
-  retryWithSmallerWindows("run", rt, window, T, method.minimumWindow, [&](int w) {
-    output::OutputSet outputs(settings, T, original.height, original.width);
-    Progress progress(method.name, T, args.flag("quiet"));
-    pipeline::NetworkRunOptions o;
-    o.frames = resizingSink(outputs, source, original, progress);
-    const auto report = pipeline::runNetwork(rt, H, W, load, built->stages(T, H, W, w), o);
-    progress.done();
-    outputs.finish();
-    reportRun(args, method.name, report);
-  });
-  return 0;
-}
-
 int run(const std::vector<std::string>& argv) {
   Args args("run", options(), argv);
-  const std::string method = args.get("method");
-  const auto* network = pipeline::findNetworkMethod(method);
-  if (method != "sgbm" && method != "sgbm+filter" && !network)
-    throw std::invalid_argument("--method '" + method + "' is not available (" + methodList() + ")");
+  pipeline::RunSettings s;
+  s.method = args.get("method");
+  pipeline::checkMethod(s.method);
+  s.network = networkSettings(args);
+  if (args.has("chunk")) s.chunk = args.getInt("chunk");
+  if (args.has("lookahead")) s.lookahead = args.getInt("lookahead");
+  s.causal = args.flag("causal");
   InputSize original;
   auto source = openInput(args, original);
-  auto settings = outputSettings(args);
+  const auto settings = outputSettings(args);
+  s.confidence = settings.confidence;
   ocl::Runtime rt(args.get("device"));
   if (args.has("max-memory")) rt.pool().setLimit(static_cast<size_t>(args.getDouble("max-memory") * 1e6));
-  if (network) return runNetworkMethod(args, *network, rt, *source, original, settings);
-  return runClassic(args, method, rt, *source, original, settings);
+  std::unique_ptr<output::OutputSet> outputs;
+  std::unique_ptr<Progress> progress;
+  pipeline::RunCallbacks callbacks;
+  callbacks.start = [&] {
+    outputs.reset();  // its partial directory goes before the next attempt's is made
+    outputs = std::make_unique<output::OutputSet>(settings, source->frameCount(), original.height, original.width);
+    progress = std::make_unique<Progress>(s.method, source->frameCount(), args.flag("quiet"));
+    return pipeline::RunAttempt{resizingSink(*outputs, *source, original, *progress),
+                                confidenceSink(*outputs, *source, original)};
+  };
+  callbacks.retrying = [](const std::string& note) { std::fprintf(stderr, "bidacl run: %s\n", note.c_str()); };
+  const auto report = pipeline::runMethod(rt, *source, s, callbacks);
+  progress->done();
+  outputs->finish();
+  reportRun(args, s.method, report);
+  return 0;
 }
 
 // The methods with their summaries and defaults, for --help.

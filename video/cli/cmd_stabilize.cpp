@@ -1,6 +1,6 @@
-#include <mutex>
+#include <cstdio>
+#include <memory>
 
-#include "net/bidastabilizer/bida_stabilizer.h"
 #include "video/cli/args.h"
 #include "video/cli/commands.h"
 #include "video/cli/network_options.h"
@@ -9,7 +9,7 @@
 #include "video/input/disparity_frames.h"
 #include "video/io/frame_list.h"
 #include "video/io/image.h"
-#include "video/pipeline/stabilizer_stages.h"
+#include "video/pipeline/stabilizer_run.h"
 
 namespace bidacl::cli {
 namespace {
@@ -41,13 +41,8 @@ int run(const std::vector<std::string>& argv) {
                              " holds " + std::to_string(disparities.frameCount()) + " disparity maps");
   const auto first = io::readRgb(left[0]);
   const int H = static_cast<int>(first.shape[1]), W = static_cast<int>(first.shape[2]);
-  const int window = args.getInt("window");
-  if (window < 3) throw std::invalid_argument("--window must hold at least 3 frames, got " + args.get("window"));
   ocl::Runtime rt(args.get("device"));
   if (args.has("max-memory")) rt.pool().setLimit(static_cast<size_t>(args.getDouble("max-memory") * 1e6));
-  const auto stabilizer = pipeline::loadNetwork<net::BiDAStabilizer>(
-      rt, {args.get("weights"), args.flag("deterministic-weights"), !args.flag("non-strict"), "--weights"},
-      "bidastabilizer");
   const pipeline::FrameLoader load = [&](int f) {
     pipeline::LoadedFrame frame;
     frame.left = io::readRgb(left[f]);
@@ -61,24 +56,26 @@ int run(const std::vector<std::string>& argv) {
   };
   output::OutputOptions outputs;
   outputs.dir = args.get("out");
-  retryWithSmallerWindows("stabilize", rt, window, T, 3, [&](int w) {
-    output::OutputSet out(outputs, T, H, W);
-    Progress progress("stabilize", T, args.flag("quiet"));
-    pipeline::NetworkStages stages;
-    stages.usesRight = false;
-    stages.loadsDisparity = true;
-    stages.plan = net::stabilizerWindows(T, w);
-    pipeline::addStabilizer(stages, rt, *stabilizer, H, W);
-    pipeline::NetworkRunOptions o;
-    o.frames = [&](int f, const ref::HostTensor& l, const ref::HostTensor& d) {
-      out.write(f, io::stem(disparities.path(f)), l, d);
-      progress.advance();
-    };
-    const auto report = pipeline::runNetwork(rt, H, W, load, stages, o);
-    progress.done();
-    out.finish();
-    reportRun(args, "stabilize", report);
-  });
+  std::unique_ptr<output::OutputSet> out;
+  std::unique_ptr<Progress> progress;
+  pipeline::RunCallbacks callbacks;
+  callbacks.start = [&] {
+    out.reset();  // its partial directory goes before the next attempt's is made
+    out = std::make_unique<output::OutputSet>(outputs, T, H, W);
+    progress = std::make_unique<Progress>("stabilize", T, args.flag("quiet"));
+    return pipeline::RunAttempt{[&](int f, const ref::HostTensor& l, const ref::HostTensor& d) {
+      out->write(f, io::stem(disparities.path(f)), l, d);
+      progress->advance();
+    }, {}};
+  };
+  callbacks.retrying = [](const std::string& note) { std::fprintf(stderr, "bidacl stabilize: %s\n", note.c_str()); };
+  const pipeline::StabilizeSettings settings{
+      {args.get("weights"), args.flag("deterministic-weights"), !args.flag("non-strict"), "--weights"},
+      args.getInt("window")};
+  const auto report = pipeline::runStabilizer(rt, T, H, W, load, settings, callbacks);
+  progress->done();
+  out->finish();
+  reportRun(args, "stabilize", report);
   return 0;
 }
 

@@ -1,9 +1,6 @@
 #include "video/cli/network_options.h"
 
-#include <cstdio>
 #include <stdexcept>
-
-#include "video/pipeline/network_methods.h"
 
 namespace bidacl::cli {
 
@@ -32,26 +29,6 @@ pipeline::NetworkSettings networkSettings(const Args& args) {
     if (s.window < 0) throw std::invalid_argument("--window must be 0 or more, got " + args.get("window"));
   }
   return s;
-}
-
-void retryWithSmallerWindows(const std::string& command, ocl::Runtime& rt, int window, int frames, int minimum,
-                             const std::function<void(int window)>& attempt) {
-  while (true) {
-    try {
-      attempt(window);
-      return;
-    } catch (const std::exception& e) {
-      if (!pipeline::isOutOfMemory(e)) throw;
-      const int smaller = pipeline::smallerWindow(window, frames, minimum);
-      if (smaller == 0)
-        throw std::runtime_error(std::string(e.what()) + " (with a window of " +
-                                 std::to_string(window == 0 ? frames : std::min(window, frames)) +
-                                 " frames; smaller windows do not help)");
-      std::fprintf(stderr, "bidacl %s: the device ran out of memory; retrying with --window %d\n", command.c_str(), smaller);
-      window = smaller;
-      rt.pool().trim();
-    }
-  }
 }
 
 }  // namespace bidacl::cli

@@ -21,12 +21,16 @@ ref::HostTensor DisparityFrames::read(int i, int height, int width) const {
   if (d.shape != ocl::Shape{1, height, width})
     throw std::runtime_error(file + ": a disparity map of " + ocl::shapeString(d.shape) + ", the left frames are " +
                              ocl::shapeString({1, height, width}));
+  return denseDisparity(std::move(d), file);
+}
+
+ref::HostTensor denseDisparity(ref::HostTensor d, const std::string& what) {
   ref::HostTensor valid(d.shape);
   for (size_t k = 0; k < d.data.size(); ++k) {
     const float v = d.data[k];
-    if (!std::isfinite(v)) throw std::runtime_error(file + ": holds infinite or NaN disparities");
+    if (!std::isfinite(v)) throw std::runtime_error(what + ": holds infinite or NaN disparities");
     if (v < 0)
-      throw std::runtime_error(file + ": holds negative disparities (" + std::to_string(v) +
+      throw std::runtime_error(what + ": holds negative disparities (" + std::to_string(v) +
                                "); bidacl stabilize takes positive ones");
     valid.data[k] = v > 0 ? 1.f : 0.f;
   }

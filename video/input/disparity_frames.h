@@ -15,13 +15,16 @@ class DisparityFrames {
   int frameCount() const { return static_cast<int>(files_.size()); }
   const std::string& path(int i) const { return files_.at(i); }
   // Frame i as (1, H, W) positive pixels, refused (naming the file) when its size is not
-  // H×W or it holds negative, infinite or NaN values. Invalid pixels (0, as KITTI marks
-  // them) are filled as SGBM's holes are (classic::fillInvalid): the stabilizer needs a
-  // dense map.
+  // H×W; then denseDisparity (invalid pixels are 0, as KITTI marks them): the stabilizer
+  // needs a dense map.
   ref::HostTensor read(int i, int height, int width) const;
 
  private:
   std::vector<std::string> files_;
 };
+
+// A (1, H, W) disparity map as the stabilizer takes it: refused (naming `what`) when it
+// holds negative, infinite or NaN values; invalid pixels (0) filled (classic::fillInvalid).
+ref::HostTensor denseDisparity(ref::HostTensor disparity, const std::string& what);
 
 }  // namespace bidacl::input
