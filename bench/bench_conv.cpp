@@ -164,6 +164,9 @@ std::vector<ConvPlan> alternatives(const ConvPlan& chosen) {
   } else if (chosen.path == ConvPlan::Path::Depthwise) {
     for (int rb : {2, 4, 8, 16}) add(variant(chosen, 1, rb));
   }
+  ConvPlan tiled;  // a GPU's implicit GEMM, its default tile
+  tiled.path = ConvPlan::Path::Tiled;
+  add(tiled);
   ConvPlan g;
   g.path = ConvPlan::Path::Generic;
   g.vw = g.ob = g.rb = 1;
