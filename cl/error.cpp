@@ -90,4 +90,15 @@ ClError::ClError(int code, const std::string& call, const std::string& kernel,
                  const std::string& device, const std::string& detail)
     : std::runtime_error(message(code, call, kernel, device, detail)), code_(code) {}
 
+bool anyInChain(const std::exception& e, const std::function<bool(const std::exception&)>& test) {
+  if (test(e)) return true;
+  try {
+    std::rethrow_if_nested(e);
+  } catch (const std::exception& inner) {
+    return anyInChain(inner, test);
+  } catch (...) {
+  }
+  return false;
+}
+
 }  // namespace bidacl::ocl

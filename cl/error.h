@@ -1,4 +1,6 @@
 #pragma once
+#include <exception>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +19,10 @@ class ClError : public std::runtime_error {
  private:
   int code_;
 };
+
+// Whether e, or an exception nested inside it (std::throw_with_nested, at any depth),
+// satisfies `test`: how callers find the ClError under a graph node's NodeError.
+bool anyInChain(const std::exception& e, const std::function<bool(const std::exception&)>& test);
 
 inline void check(int code, const char* call, const std::string& kernel = "",
                   const std::string& device = "") {

@@ -1,6 +1,7 @@
 #pragma once
 #include <functional>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,21 @@ struct GraphStats {
 // never through a queue that device nodes use. So the whole graph is enqueued up front, the
 // queues run concurrently and only events order them: there is no clFinish inside.
 //
+// A graph node failed. what() names the node and repeats the original message; the
+// original exception (a ClError, std::bad_alloc, an invalid_argument, …) is nested inside
+// (std::throw_with_nested), so callers decide on its type and code, never on the text.
+class NodeError : public std::runtime_error {
+ public:
+  NodeError(std::string node, const std::string& cause);
+  const std::string& node() const { return node_; }
+
+ private:
+  std::string node_;
+};
+
 // An exception in any node (at enqueue time or on a worker) fails the run: nothing more
-// is enqueued, host nodes downstream are skipped, every queue drains, and run()
-// rethrows with the node's name.
+// is enqueued, host nodes downstream are skipped, every queue drains, and run() throws
+// a NodeError for the first failing node with the node's exception nested inside.
 class Graph {
  public:
   using DeviceFn = std::function<::cl::Event(Queue& q, const Events& wait)>;
@@ -73,6 +86,7 @@ class Graph {
     DeviceFn deviceFn;
     HostFn hostFn;
   };
+  class Scheduler;
   int add(Node n);
   Runtime& rt_;
   std::vector<Node> nodes_;

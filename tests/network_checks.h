@@ -1,6 +1,6 @@
 #pragma once
-// What the network tests share: host ↔ device tensors, and the checkpoint round trip
-// (deterministic weights → state dict → safetensors → strict load).
+// What the network tests share: host ↔ device tensors, taps against golden tensors, and
+// the checkpoint round trip (deterministic weights → state dict → safetensors → strict load).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -13,6 +13,8 @@
 #include "net/checkpoint/safetensors.h"
 #include "net/detweights.h"
 #include "net/model_registry.h"
+#include "net/taps.h"
+#include "tests/golden.h"
 #include "tests/support.h"
 
 namespace bidacl::test {
@@ -27,6 +29,18 @@ inline ocl::Tensor toDevice(ocl::Queue& q, const ref::HostTensor& h, ocl::Shape 
 inline ocl::Tensor toDevice(ocl::Queue& q, const ref::HostTensor& h) { return toDevice(q, h, h.shape); }
 
 inline ref::HostTensor toHost(ocl::Queue& q, const ocl::Tensor& t) { return {t.shape(), t.download(q)}; }
+
+// The tensor tapped as `name`, on the host.
+inline ref::HostTensor tapped(ocl::Queue& q, const net::Taps& taps, const std::string& name) {
+  return toHost(q, taps.extract(q, name));
+}
+
+// The tap `name` against golden/<folder>/<name>.npy, where that file is there (a fresh
+// clone has only the fixtures).
+inline void checkTap(ocl::Queue& q, const net::Taps& taps, const std::string& folder, const std::string& name) {
+  const ref::HostTensor g = golden(folder, name + ".npy");
+  if (!g.data.empty()) checkParity(name, tapped(q, taps, name), g);
+}
 
 // The top-left h×w of a (1,3,H,W) image.
 inline ref::HostTensor cropped(const ref::HostTensor& im, int h, int w) {

@@ -88,15 +88,13 @@ TEST_CASE("the temporal part on the release's flows reproduces every golden stag
   if (disp.data.empty() || fwd.data.empty() || bwd.data.empty() || output.data.empty()) return;
   auto& q = test::runtime().queue(0);
   const net::BiDAStabilizer::Flows flows{frames(q, fwd, 2), frames(q, bwd, 2)};
-  net::StabilizerTrace trace;
-  const ocl::Tensor out = stabilizer().stabilize(q, frames(q, disp, 1), flows, &trace);
+  net::Taps taps;
+  const ocl::Tensor out = stabilizer().stabilize(q, frames(q, disp, 1), flows, taps);
   test::checkParity("output", toHost(q, out), output);
-  for (const auto& [file, ours] : {std::pair{"feat_extract_input.npy", trace.featExtractInput},
-                                   {"feat_extract_output_c8.npy", trace.features.channels(0, 8)},
-                                   {"backward_states_c8.npy", trace.backwardStates.channels(0, 8)},
-                                   {"forward_states_c8.npy", trace.forwardStates.channels(0, 8)}}) {
-    const auto golden = test::golden("bidastabilizer", file);
-    if (!golden.data.empty()) test::checkParity(file, toHost(q, ours), golden);
+  test::checkTap(q, taps, "bidastabilizer", "feat_extract_input");
+  for (const std::string name : {"feat_extract_output", "backward_states", "forward_states"}) {
+    const auto golden = test::golden("bidastabilizer", name + "_c8.npy");  // channels 0..7
+    if (!golden.data.empty()) test::checkParity(name + "_c8", toHost(q, taps.extract(q, name).channels(0, 8)), golden);
   }
 }
 

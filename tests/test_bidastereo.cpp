@@ -92,16 +92,6 @@ ref::HostTensor firstChannels(const ref::HostTensor& t, int64_t c) {
   return r;
 }
 
-ref::HostTensor stacked(ocl::Queue& q, const std::vector<ocl::Tensor>& ts) {
-  ref::HostTensor r;
-  for (const auto& t : ts) {
-    const std::vector<float> v = t.download(q);
-    r.data.insert(r.data.end(), v.begin(), v.end());
-  }
-  r.shape = {static_cast<int64_t>(r.data.size())};
-  return r;
-}
-
 // A golden video, (1,T,3,H,W) or (T,3,H,W), as (T,3,H,W) on the device.
 ocl::Tensor video(ocl::Queue& q, const std::string& folder, const std::string& file) {
   const ref::HostTensor g = test::golden(folder, file);
@@ -140,47 +130,35 @@ TEST_CASE("fnet and the cascade from the golden flows reproduce every intermedia
   const int h4 = static_cast<int>(left.dim(2)), w4 = static_cast<int>(left.dim(3));
   // Chunks of 3 frames: one full and one short chunk, touching both ends of the window.
   const net::Cascade cascade(rt, weights.root, 3);
-  net::CascadeProbe probe;
-  probe.predictions = true;
-  probe.updateCalls = true;
+  net::Taps taps;
   const ocl::Tensor out = cascade.forward(q, left, right, flowsAt(q, "flows_forward.npy", h4, w4),
-                                          flowsAt(q, "flows_backward.npy", h4, w4), 4, &probe);
-  REQUIRE(probe.firstCalls.size() == 3);
-  const char* scales[] = {"s16", "s8", "s4"};
-  for (int i = 0; i < 3; ++i) {
-    const auto& c = probe.firstCalls[i];
-    const std::string p = std::string("update_") + scales[i] + "_";
-    const bool cut = i == 2;  // at 1/4 the golden keeps net and inp channels 0..31
-    const auto hidden = [&](const ocl::Tensor& t) {
-      const ref::HostTensor h = toHost(q, t);
-      return cut ? firstChannels(h, 32) : h;
-    };
-    const std::string suffix = cut ? "_c32" : "";
-    test::checkParity(p + "net" + suffix, hidden(c.net), test::golden(kFolder, p + "net" + suffix + ".npy"));
-    test::checkParity(p + "inp" + suffix, hidden(c.inp), test::golden(kFolder, p + "inp" + suffix + ".npy"));
-    test::checkParity(p + "corr", toHost(q, c.corr), test::golden(kFolder, p + "corr.npy"));
-    test::checkParity(p + "flow", toHost(q, c.flow), test::golden(kFolder, p + "flow.npy"));
-    if (i > 0) test::checkParity(p + "mhs", toHost(q, c.mhs), test::golden(kFolder, p + "mhs.npy"));
-    test::checkParity(p + "out_net" + suffix, hidden(c.outNet),
-                      test::golden(kFolder, p + "out_net" + suffix + ".npy"));
-    test::checkParity(p + "out_mask", toHost(q, c.outMask), test::golden(kFolder, p + "out_mask.npy"));
-    test::checkParity(p + "out_delta", toHost(q, c.outDelta), test::golden(kFolder, p + "out_delta.npy"));
-    test::checkParity(p + "out_mhs", toHost(q, c.outMhs), test::golden(kFolder, p + "out_mhs.npy"));
+                                          flowsAt(q, "flows_backward.npy", h4, w4), 4, taps);
+  for (const std::string scale : {"s16", "s8", "s4"}) {
+    const std::string p = "update_" + scale + "_";
+    const bool cut = scale == "s4";  // at 1/4 the golden keeps net and inp channels 0..31
+    for (const char* hidden : {"net", "inp", "out_net"}) {
+      const std::string file = p + hidden + (cut ? "_c32" : "");
+      const ref::HostTensor ours = test::tapped(q, taps, p + hidden);
+      test::checkParity(file, cut ? firstChannels(ours, 32) : ours, test::golden(kFolder, file + ".npy"));
+    }
+    for (const char* part : {"corr", "flow", "out_mask", "out_delta", "out_mhs"}) test::checkTap(q, taps, kFolder, p + part);
+    if (scale != "s16") test::checkTap(q, taps, kFolder, p + "mhs");
   }
-  test::checkParity("predictions", stacked(q, probe.predictionList), test::golden(kFolder, "predictions.npy"));
+  test::checkTap(q, taps, kFolder, "predictions");
   test::checkParity("output", toHost(q, out), test::golden(kFolder, "output.npy"));
 }
 
 TEST_CASE("BiDAStereo end to end: its RAFT flows, fnet and the output of golden/bidastereo") {
   auto& q = test::runtime().queue();
   if (test::golden(kFolder, "output.npy").data.empty()) return;
-  net::BiDAStereo::Trace trace;
-  trace.cascade.predictions = true;
-  const ocl::Tensor out = network().forward(q, video(q, "input_left.npy"), video(q, "input_right.npy"), 4, &trace);
-  test::checkParity("flows_forward", toHost(q, trace.flowsForward), test::golden(kFolder, "flows_forward.npy"));
-  test::checkParity("flows_backward", toHost(q, trace.flowsBackward), test::golden(kFolder, "flows_backward.npy"));
-  test::checkParity("fnet_left_f0", toHost(q, trace.leftFeatures.items(0, 1)), test::golden(kFolder, "fnet_left_f0.npy"));
-  test::checkParity("predictions", stacked(q, trace.cascade.predictionList), test::golden(kFolder, "predictions.npy"));
+  net::Taps taps({"flows_forward", "flows_backward", "fnet_left", "predictions"});
+  const ocl::Tensor out = network().forward(q, video(q, "input_left.npy"), video(q, "input_right.npy"), 4, taps);
+  test::checkTap(q, taps, kFolder, "flows_forward");
+  test::checkTap(q, taps, kFolder, "flows_backward");
+  test::checkParity("fnet_left_f0", toHost(q, taps.extract(q, "fnet_left").items(0, 1)),
+                    test::golden(kFolder, "fnet_left_f0.npy"));
+  test::checkTap(q, taps, kFolder, "predictions");
+  CHECK(taps.names().size() == 4);
   test::checkParity("output", toHost(q, out), test::golden(kFolder, "output.npy"));
 }
 

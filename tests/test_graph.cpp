@@ -3,12 +3,14 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <random>
 #include <sstream>
 #include <thread>
 
 #include "cl/graph.h"
+#include "cl/opencl.h"
 #include "net/ops/elementwise.h"
 #include "tests/support.h"
 
@@ -17,6 +19,19 @@ using ocl::Graph;
 using ocl::Tensor;
 
 namespace {
+
+// Runs g, which must fail in `node`, and hands the NodeError it throws to `check`.
+void checkNodeError(Graph& g, const std::string& node, const std::function<void(const ocl::NodeError&)>& check) {
+  bool thrown = false;
+  try {
+    g.run(2);
+  } catch (const ocl::NodeError& e) {
+    thrown = true;
+    CHECK(e.node() == node);
+    check(e);
+  }
+  CHECK_MESSAGE(thrown, "run() threw no NodeError");
+}
 
 constexpr int kFrames = 6;
 constexpr int kSize = 4096;
@@ -134,8 +149,10 @@ TEST_CASE("a failing host node fails the run with its name, and the runtime stay
     Graph g(rt);
     Pipeline p;
     p.build(g, rt, 5, 3);
-    CHECK_THROWS_WITH_AS(g.run(2), doctest::Contains("graph node 'read 3' failed: frame file unreadable"),
-                         std::runtime_error);
+    checkNodeError(g, "read 3", [](const ocl::NodeError& e) {
+      CHECK(std::string(e.what()) == "graph node 'read 3' failed: frame file unreadable");
+      CHECK_THROWS_WITH_AS(std::rethrow_if_nested(e), "frame file unreadable", std::runtime_error);
+    });
   }
   CHECK(rt.pool().stats().inUse == before);
   Graph g(rt);
@@ -157,9 +174,34 @@ TEST_CASE("a device node that fails at enqueue names itself") {
     return ops::axpby(q, x, y, y, 1.f, 1.f, ops::Act::None, w);
   });
   g.addHost("after", "host", {bad}, [&] { hostRan = true; });
-  CHECK_THROWS_WITH_AS(g.run(), doctest::Contains("graph node 'mismatched add' failed: axpby: shape mismatch"),
-                       std::runtime_error);
+  checkNodeError(g, "mismatched add", [](const ocl::NodeError& e) {
+    CHECK(std::string(e.what()).find("graph node 'mismatched add' failed: axpby: shape mismatch") == 0);
+    CHECK_THROWS_WITH_AS(std::rethrow_if_nested(e), doctest::Contains("axpby: shape mismatch"), std::invalid_argument);
+  });
   CHECK_FALSE(hostRan);
+}
+
+TEST_CASE("a device node out of memory nests the ClError and its code") {
+  auto& rt = test::runtime();
+  Graph g(rt);
+  std::vector<Tensor> kept;
+  g.addDevice("allocate", "alloc", 0, {}, [&](ocl::Queue& q, const ocl::Events& w) {
+    kept.emplace_back(rt, ocl::Shape{1 << 16});
+    return ops::fill(q, kept.back(), 1.f, w);
+  });
+  rt.pool().setLimit(4096);
+  checkNodeError(g, "allocate", [](const ocl::NodeError& e) {
+    bool nested = false;
+    try {
+      std::rethrow_if_nested(e);
+    } catch (const ocl::ClError& cl) {
+      nested = true;
+      CHECK(cl.code() == CL_MEM_OBJECT_ALLOCATION_FAILURE);
+    }
+    CHECK(nested);
+    CHECK(ocl::anyInChain(e, [](const std::exception& x) { return dynamic_cast<const ocl::ClError*>(&x) != nullptr; }));
+  });
+  rt.pool().setLimit(0);
 }
 
 TEST_CASE("dependencies must name earlier nodes and queues must exist") {

@@ -7,8 +7,10 @@
 #include "net/detweights.h"
 #include "net/igev/igev_stereo.h"
 #include "net/model_registry.h"
+#include "net/ops/geo_encoding.h"
 #include "net/raft_family/basic_encoder.h"
 #include "tests/golden.h"
+#include "tests/network_checks.h"
 #include "tests/support.h"
 
 using namespace bidacl;
@@ -59,15 +61,6 @@ void geoParity(const std::string& file, const ref::HostTensor& ours) {
                       channels(g, c0, n));
 }
 
-ref::HostTensor stacked(const std::vector<ocl::Tensor>& ts) {
-  ref::HostTensor all;
-  for (const auto& t : ts) {
-    const auto v = t.download(test::runtime().queue(0));
-    all.data.insert(all.data.end(), v.begin(), v.end());
-  }
-  all.shape = {static_cast<int64_t>(ts.size()), 1, 1, ts[0].dim(2), ts[0].dim(3)};
-  return all;
-}
 }  // namespace
 
 TEST_CASE("IgevStereo reproduces the release's disparity (fixtures)") {
@@ -87,43 +80,30 @@ TEST_CASE("IgevStereo: every golden intermediate") {
   ocl::Runtime& rt = test::runtime();
   detweights::DeterministicWeights weights;
   const net::IgevStereo model(rt, net::ParamScope(weights));
-  net::IgevTrace t;
-  t.wantInitDispUp = true;
-  t.geoProbeDisp = device(probe);
-  const ocl::Tensor disp = model.forwardPadded(rt.queue(0), device(left), device(right), 4, &t);
-
-  parity("mnv2_stem_left", host(t.backboneLeft.stem));
-  for (int b = 0; b < 5; ++b) parity("mnv2_block" + std::to_string(b) + "_left", host(t.backboneLeft.block[b]));
-  for (const auto& [side, f] : {std::pair{"left", &t.featureLeft}, std::pair{"right", &t.featureRight}}) {
-    const std::string s = side;
-    parity("feature_" + s + "_4", host(f->x4));
-    parity("feature_" + s + "_8", host(f->x8));
-    parity("feature_" + s + "_16", host(f->x16));
-    parity("feature_" + s + "_32", host(f->x32));
+  net::Taps taps;
+  auto& q = rt.queue(0);
+  const ocl::Tensor disp = model.forwardPadded(q, device(left), device(right), 4, taps);
+  std::vector<std::string> names = {"mnv2_stem_left", "stem_2x", "stem_4x", "stem_2y", "stem_4y", "match_left",
+                                    "match_right", "classifier_logits", "init_disp", "init_disp_up", "disp_low_iters",
+                                    "mask_feat_4", "spx_2_gru_out", "spx_gru_logits", "disp_up_iters"};
+  for (int b = 0; b < 5; ++b) names.push_back("mnv2_block" + std::to_string(b) + "_left");
+  for (const std::string side : {"left", "right"})
+    for (int scale : {4, 8, 16, 32}) names.push_back("feature_" + side + "_" + std::to_string(scale));
+  for (int l = 0; l < 3; ++l) {
+    names.push_back("net_l" + std::to_string(l) + "_iter1");
+    for (int k = 0; k < 2; ++k) names.push_back("cnet_l" + std::to_string(l) + "_" + std::to_string(k));
   }
-  parity("stem_2x", host(t.stem2x));
-  parity("stem_4x", host(t.stem4x));
-  parity("stem_2y", host(t.stem2y));
-  parity("stem_4y", host(t.stem4y));
-  parity("match_left", host(t.matchLeft));
-  parity("match_right", host(t.matchRight));
-  parity("gwc_volume_d32", firstPlanes(host(t.gwcVolume), 32));
-  parity("hourglass_input_d32", firstPlanes(host(t.hourglassInput), 32));
-  parity("geo_encoding_volume_d32", firstPlanes(host(t.geoEncodingVolume), 32));
-  parity("classifier_logits", host(t.classifierLogits));
-  parity("init_disp", host(t.initDisp));
-  parity("init_disp_up", host(t.initDispUp));
-  for (int l = 0; l < 3; ++l)
-    for (int k = 0; k < 2; ++k)
-      parity("cnet_l" + std::to_string(l) + "_" + std::to_string(k), host(t.cnet[l][k]));
-  geoParity("geo_feat_iter0", host(t.geoFeatIter0));
-  geoParity("geo_probe_out", host(t.geoProbeOut));
-  for (int l = 0; l < 3; ++l) parity("net_l" + std::to_string(l) + "_iter1", host(t.netIter1[l]));
-  parity("disp_low_iters", stacked(t.dispLow));
-  parity("mask_feat_4", host(t.maskFeat));
-  parity("spx_2_gru_out", host(t.spx2GruOut));
-  parity("spx_gru_logits", host(t.spxGruLogits));
-  parity("disp_up_iters", stacked(t.dispUp));
+  for (const auto& name : names) test::checkTap(q, taps, kFolder, name);
+  for (const std::string volume : {"gwc_volume", "hourglass_input", "geo_encoding_volume"})
+    parity(volume + "_d32", firstPlanes(test::tapped(q, taps, volume), 32));
+  geoParity("geo_feat_iter0", test::tapped(q, taps, "geo_feat_iter0"));
+  // The geo-encoding lookup at the golden's probe disparity, on our volume and features.
+  const ops::GeoEncodingPyramid geo = ops::geoEncodingPyramid(q, taps.extract(q, "geo_encoding_volume"),
+                                                              taps.extract(q, "match_left"),
+                                                              taps.extract(q, "match_right"), net::IgevStereo::kCorrLevels);
+  const ocl::Tensor probeOut(rt, taps.extract(q, "geo_feat_iter0").shape());
+  ops::geoEncodingLookup(q, geo, device(probe), probeOut);
+  geoParity("geo_probe_out", host(probeOut));
   parity("disp_up", host(disp));
 }
 

@@ -20,9 +20,9 @@ struct Inputs {
 
 Inputs goldenInputs() { return {test::golden("raft", "image1.npy"), test::golden("raft", "image2.npy")}; }
 
-ref::HostTensor run(const net::Raft& raft, const Inputs& in, int iters, net::Raft::Trace* trace = nullptr) {
+ref::HostTensor run(const net::Raft& raft, const Inputs& in, int iters, net::Tap tap = {}) {
   auto& q = test::runtime().queue(0);
-  return test::toHost(q, raft.forward(q, test::toDevice(q, in.image1), test::toDevice(q, in.image2), iters, trace));
+  return test::toHost(q, raft.forward(q, test::toDevice(q, in.image1), test::toDevice(q, in.image2), iters, tap));
 }
 
 
@@ -34,16 +34,11 @@ TEST_CASE("RAFT reproduces every golden tensor") {
   auto& q = test::runtime().queue(0);
   detweights::DeterministicWeights weights;
   const net::Raft raft(test::runtime(), checkpoint::ParamScope(weights));
-  net::Raft::Trace trace;
-  const ref::HostTensor flow = run(raft, in, kGoldenIters, &trace);
+  net::Taps taps;
+  const ref::HostTensor flow = run(raft, in, kGoldenIters, taps);
   test::checkParity("flow_up", flow, test::golden("raft", "flow_up.npy"));
-  test::checkParity("flow_low", test::toHost(q, trace.flowLow), test::golden("raft", "flow_low.npy"));
-  for (const auto& [name, t] : {std::pair<const char*, const ocl::Tensor*>{"fnet1", &trace.fnet1},
-                                {"fnet2", &trace.fnet2},
-                                {"cnet", &trace.cnet}}) {
-    const ref::HostTensor g = test::golden("raft", std::string(name) + ".npy");
-    if (!g.data.empty()) test::checkParity(name, test::toHost(q, *t), g);
-  }
+  for (const char* name : {"flow_low", "fnet1", "fnet2", "cnet"}) test::checkTap(q, taps, "raft", name);
+  CHECK(taps.names().size() == 4);
 }
 
 TEST_CASE("RAFT's two correlation stores give the golden flow") {

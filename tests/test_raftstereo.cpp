@@ -22,9 +22,9 @@ Inputs goldenInputs() {
   return {test::golden("raftstereo", "image_left.npy"), test::golden("raftstereo", "image_right.npy")};
 }
 
-ref::HostTensor run(const net::RaftStereo& net, const Inputs& in, int iters, net::RaftStereo::Trace* trace = nullptr) {
+ref::HostTensor run(const net::RaftStereo& net, const Inputs& in, int iters, net::Tap tap = {}) {
   auto& q = test::runtime().queue(0);
-  return test::toHost(q, net.forward(q, test::toDevice(q, in.left), test::toDevice(q, in.right), iters, trace));
+  return test::toHost(q, net.forward(q, test::toDevice(q, in.left), test::toDevice(q, in.right), iters, tap));
 }
 
 
@@ -36,18 +36,13 @@ TEST_CASE("RAFT-Stereo reproduces every golden tensor") {
   auto& q = test::runtime().queue(0);
   detweights::DeterministicWeights weights;
   const net::RaftStereo net(test::runtime(), checkpoint::ParamScope(weights));
-  net::RaftStereo::Trace trace;
-  const ref::HostTensor flow = run(net, in, kGoldenIters, &trace);
+  net::Taps taps;
+  const ref::HostTensor flow = run(net, in, kGoldenIters, taps);
   test::checkParity("flow_up", flow, test::golden("raftstereo", "flow_up.npy"));
-  test::checkParity("flow_low", test::toHost(q, trace.flowLow), test::golden("raftstereo", "flow_low.npy"));
-  auto compare = [&](const std::string& name, const ocl::Tensor& t) {
-    const ref::HostTensor g = test::golden("raftstereo", name + ".npy");
-    if (!g.data.empty()) test::checkParity(name, test::toHost(q, t), g);
-  };
-  compare("fnet_left", trace.fnetLeft);
-  compare("fnet_right", trace.fnetRight);
+  for (const char* name : {"flow_low", "fnet_left", "fnet_right"}) test::checkTap(q, taps, "raftstereo", name);
   for (int l = 0; l < 3; ++l)
-    for (int k = 0; k < 2; ++k) compare("cnet_l" + std::to_string(l) + "_" + std::to_string(k), trace.cnet[l][k]);
+    for (int k = 0; k < 2; ++k) test::checkTap(q, taps, "raftstereo", "cnet_l" + std::to_string(l) + "_" + std::to_string(k));
+  CHECK(taps.names().size() == 9);
 }
 
 TEST_CASE("RAFT-Stereo loads a synthesized checkpoint strictly and refuses RAFT's") {

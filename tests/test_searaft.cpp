@@ -33,15 +33,16 @@ TEST_CASE("SEA-RAFT-S reproduces golden/searaft: every iteration's flow, the inf
     const std::string pathName = path == net::CorrPath::Volume ? "volume" : "features";
     CAPTURE(pathName);
     const net::SeaRaft model(rt, checkpoint::ParamScope(weights), net::NormKind::BatchEval, path);
-    net::SeaRaftTrace trace;
-    const ocl::Tensor out =
-        model.forward(q, test::toDevice(q, image1), test::toDevice(q, image2), 4, &trace);
+    net::Taps taps;
+    const ocl::Tensor out = model.forward(q, test::toDevice(q, image1), test::toDevice(q, image2), 4, taps);
     test::checkParity("flow", test::toHost(q, out), flow);
-    const auto all = test::golden("searaft", "flow_all.npy"), info = test::golden("searaft", "info.npy");
-    if (all.data.empty() || info.data.empty()) continue;
-    REQUIRE(trace.flows.size() == 5);
-    for (int k = 0; k < 5; ++k) test::checkParity("flow_all[" + std::to_string(k) + "]", test::toHost(q, trace.flows[k]), item(all, k));
-    test::checkParity("info", test::toHost(q, trace.info), info);
+    const auto all = test::golden("searaft", "flow_all.npy");
+    if (all.data.empty()) continue;
+    const ocl::Tensor flows = taps.extract(q, "flow_all");
+    REQUIRE(flows.shape() == ocl::Shape{5, 2, image1.dim(-2), image1.dim(-1)});
+    for (int k = 0; k < 5; ++k)
+      test::checkParity("flow_all[" + std::to_string(k) + "]", test::toHost(q, flows.items(k, 1)), item(all, k));
+    test::checkTap(q, taps, "searaft", "info");
   }
 }
 

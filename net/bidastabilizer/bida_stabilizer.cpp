@@ -100,8 +100,7 @@ void BiDAStabilizer::head(ocl::Queue& q, const ocl::Tensor& hb, const ocl::Tenso
   convLastNegated_.forward(q, hr, out, ops::Act::None, &disp);
 }
 
-ocl::Tensor BiDAStabilizer::stabilize(ocl::Queue& q, const ocl::Tensor& disp, const Flows& flows,
-                                      StabilizerTrace* trace) const {
+ocl::Tensor BiDAStabilizer::stabilize(ocl::Queue& q, const ocl::Tensor& disp, const Flows& flows, Tap tap) const {
   requireFrames(disp, 1, "disp");
   const int64_t T = disp.dim(0), H = disp.dim(2), W = disp.dim(3);
   if (T > 1) {
@@ -114,12 +113,6 @@ ocl::Tensor BiDAStabilizer::stabilize(ocl::Queue& q, const ocl::Tensor& disp, co
                                   ocl::shapeString(disp.shape()) + " (T-1 flows of its size each way)");
   }
   ocl::Runtime& rt = disp.runtime();
-  if (trace) {
-    trace->featExtractInput = ocl::Tensor(rt, {T, 3, H, W});
-    trace->features = ocl::Tensor(rt, {T, kChannels, H, W});
-    trace->backwardStates = ocl::Tensor(rt, {T, kChannels, H, W});
-    trace->forwardStates = ocl::Tensor(rt, {T, kChannels, H, W});
-  }
   // One frame's [F[i] | aligned state]: the recurrences' 96-channel input, written in place.
   ocl::Tensor x3(rt, {1, 3, H, W}), x96(rt, {1, 2 * kChannels, H, W});
   const ocl::Tensor features = x96.channels(0, kChannels), aligned = x96.channels(kChannels, kChannels);
@@ -135,11 +128,9 @@ ocl::Tensor BiDAStabilizer::stabilize(ocl::Queue& q, const ocl::Tensor& disp, co
     else ops::warp(q, hb[i + 1], flows.backward.items(i, 1), aligned);
     hb[i] = ocl::Tensor(rt, {1, kChannels, H, W});
     backwardResblocks_.forward(q, x96, hb[i]);
-    if (trace) {
-      ops::copy(q, x3, trace->featExtractInput.items(i, 1));
-      ops::copy(q, features, trace->features.items(i, 1));
-      ops::copy(q, hb[i], trace->backwardStates.items(i, 1));
-    }
+    tap(q, "feat_extract_input", i, x3);
+    tap(q, "feat_extract_output", i, features);
+    tap(q, "backward_states", i, hb[i]);
   }
 
   ocl::Tensor out(rt, {T, 1, H, W}), g;
@@ -149,7 +140,7 @@ ocl::Tensor BiDAStabilizer::stabilize(ocl::Queue& q, const ocl::Tensor& disp, co
     else ops::warp(q, g, flows.forward.items(i - 1, 1), aligned);
     g = ocl::Tensor(rt, {1, kChannels, H, W});
     forwardResblocks_.forward(q, x96, g);
-    if (trace) ops::copy(q, g, trace->forwardStates.items(i, 1));
+    tap(q, "forward_states", i, g);
     head(q, hb[i], g, disp.items(i, 1), features, out.items(i, 1));  // x96 is free until the next frame
     hb[i] = ocl::Tensor();
   }

@@ -1,17 +1,9 @@
 #pragma once
 #include "net/bidastabilizer/residual_blocks_with_input_conv.h"
 #include "net/searaft/sea_raft.h"
+#include "net/taps.h"
 
 namespace bidacl::net {
-
-// What BiDAStabilizer::stabilize can report besides its output (tests): full 48-channel
-// maps, in frame order.
-struct StabilizerTrace {
-  ocl::Tensor featExtractInput;  // (T,3,H,W) [Dprev, D, Dnext], D = −disp
-  ocl::Tensor features;          // (T,48,H,W) feat_extract output F
-  ocl::Tensor backwardStates;    // (T,48,H,W) hb
-  ocl::Tensor forwardStates;     // (T,48,H,W) g
-};
 
 // BiDAStabilizer (SPEC §2): SEA-RAFT-S flows between neighbouring frames (`raft.model.`,
 // batch-statistics norm), then the temporal part: neighbour alignment of the disparities,
@@ -34,9 +26,10 @@ class BiDAStabilizer {
   // video (T,3,H,W) RGB 0..255, already padded (H, W divisible by 8, at least 64):
   // backward[i] = flow(i → i+1), forward[i] = flow(i+1 → i). Each frame's fnet runs once.
   Flows flows(ocl::Queue& q, const ocl::Tensor& video) const;
-  // disp (T,1,H,W) NEGATIVE, padded like the flows → (T,1,H,W) NEGATIVE.
-  ocl::Tensor stabilize(ocl::Queue& q, const ocl::Tensor& disp, const Flows& flows,
-                        StabilizerTrace* trace = nullptr) const;
+  // disp (T,1,H,W) NEGATIVE, padded like the flows → (T,1,H,W) NEGATIVE. Taps
+  // (golden/bidastabilizer), in frame order: feat_extract_input (T,3,H,W) [Dprev, D, Dnext]
+  // with D = −disp; feat_extract_output, F; backward_states, hb; forward_states, g (T,48,H,W).
+  ocl::Tensor stabilize(ocl::Queue& q, const ocl::Tensor& disp, const Flows& flows, Tap tap = {}) const;
   // One window: pads video and disp to /32 (InputPadder, replicate), flows + stabilize,
   // crops back.
   ocl::Tensor forward(ocl::Queue& q, const ocl::Tensor& video, const ocl::Tensor& disp) const;

@@ -57,8 +57,8 @@ ocl::Tensor BiDAStereo::frameFeatures(ocl::Queue& q, const ocl::Tensor& left, co
 
 ocl::Tensor BiDAStereo::refine(ocl::Queue& q, const FrameFeatures& left, const FrameFeatures& right,
                                const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters,
-                               int64_t height, int64_t width, CascadeProbe* probe) const {
-  ocl::Tensor out = cascade_.forward(q, left, right, flowsForward, flowsBackward, iters, probe);
+                               int64_t height, int64_t width, Tap tap) const {
+  ocl::Tensor out = cascade_.forward(q, left, right, flowsForward, flowsBackward, iters, tap);
   const ops::Padding pad = ops::inputPadderPadding(height, width, kDivisor);
   if (pad.none()) return out;
   ocl::Tensor cropped(*q.runtime, {out.dim(0), 1, height, width});
@@ -66,8 +66,7 @@ ocl::Tensor BiDAStereo::refine(ocl::Queue& q, const FrameFeatures& left, const F
   return cropped;
 }
 
-ocl::Tensor BiDAStereo::forward(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters,
-                                Trace* trace) const {
+ocl::Tensor BiDAStereo::forward(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters, Tap tap) const {
   requireVideo(left, right);
   const int64_t height = left.dim(2), width = left.dim(3);
   left = padded(q, left);
@@ -76,14 +75,11 @@ ocl::Tensor BiDAStereo::forward(ocl::Queue& q, ocl::Tensor left, ocl::Tensor rig
   if (right.dim(0) > 1) flows(q, right, flowsForward, flowsBackward);
   const ocl::Tensor leftFeatures = fnet_.forward(q, left), rightFeatures = fnet_.forward(q, right);
   left = right = ocl::Tensor();
-  if (trace) {
-    trace->leftFeatures = leftFeatures;
-    trace->rightFeatures = rightFeatures;
-    trace->flowsForward = flowsForward;
-    trace->flowsBackward = flowsBackward;
-  }
-  return refine(q, leftFeatures, rightFeatures, flowsForward, flowsBackward, iters, height, width,
-                trace ? &trace->cascade : nullptr);
+  tap(q, "fnet_left", leftFeatures);
+  tap(q, "fnet_right", rightFeatures);
+  tap(q, "flows_forward", flowsForward);
+  tap(q, "flows_backward", flowsBackward);
+  return refine(q, leftFeatures, rightFeatures, flowsForward, flowsBackward, iters, height, width, tap);
 }
 
 ocl::Tensor BiDAStereo::forwardBatchTest(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,

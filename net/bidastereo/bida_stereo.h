@@ -13,13 +13,6 @@ class BiDAStereo {
   static constexpr int kDivisor = 32;    // InputPadder of the release's wrapper
   static constexpr int kRaftIters = 10;  // the flows the release computes
 
-  // Intermediates for the tests (golden/bidastereo), at the padded size.
-  struct Trace {
-    ocl::Tensor leftFeatures, rightFeatures;   // (T,256,H/4,W/4)
-    ocl::Tensor flowsForward, flowsBackward;   // (T−1,2,H/4,W/4), SPEC §1 directions, ×0.25
-    CascadeProbe cascade;
-  };
-
   // frameChunk: the most frames per pass of the per-frame parts (fnet, TFCL, motion
   // encoder, masks; fewer for large frames, frame_chunk.h); it bounds their
   // temporaries, not the result.
@@ -27,9 +20,10 @@ class BiDAStereo {
 
   // One window: left/right (T,3,H,W) RGB 0..255 → (T,1,H,W) signed x (negative = disparity).
   // The frames are taken by value and released once the features and flows exist, so a
-  // caller that moves them in frees them for the cascade.
-  ocl::Tensor forward(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters = 20,
-                      Trace* trace = nullptr) const;
+  // caller that moves them in frees them for the cascade. Taps (golden/bidastereo), at the
+  // padded size: fnet_left, fnet_right (T,256,H/4,W/4); flows_forward, flows_backward
+  // (T−1,2,H/4,W/4) as `flows` gives them; the cascade's.
+  ocl::Tensor forward(ocl::Queue& q, ocl::Tensor left, ocl::Tensor right, int iters = 20, Tap tap = {}) const;
   // The release's forward_batch_test: windows of kernelSize frames (net/windows.h
   // bidastereoWindows), each frame once → (T,1,H,W) POSITIVE disparity.
   ocl::Tensor forwardBatchTest(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters = 20,
@@ -48,7 +42,7 @@ class BiDAStereo {
   // The cascade on a window's features and flows (as `flows`), cropped to H×W → (T,1,H,W) signed.
   ocl::Tensor refine(ocl::Queue& q, const FrameFeatures& left, const FrameFeatures& right,
                      const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters, int64_t height,
-                     int64_t width, CascadeProbe* probe = nullptr) const;
+                     int64_t width, Tap tap = {}) const;
 
   const Fnet& fnet() const { return fnet_; }
   // RAFT flows between consecutive frames of `right` (T ≥ 2, padded), resized to 1/4

@@ -22,10 +22,12 @@ ocl::Tensor perFrame(ocl::Queue& q, const ocl::Tensor& bcthw) {
   return out;
 }
 
-ocl::Tensor copyOf(ocl::Queue& q, const ocl::Tensor& x) {
-  ocl::Tensor out(*q.runtime, x.shape());
-  ops::copy(q, x, out);
-  return out;
+// A (T,1,4h,4w) prediction at the (T,1,H,W) of the output (itself at 1/4).
+ocl::Tensor fullResolution(ocl::Queue& q, const ocl::Tensor& up, int64_t H, int64_t W) {
+  if (up.dim(2) == H) return up;
+  ocl::Tensor full(*q.runtime, {up.dim(0), 1, H, W});
+  ops::resizeBilinear(q, up, full, true, static_cast<float>(H) / up.dim(2));
+  return full;
 }
 
 ocl::Tensor resizedFlows(ocl::Queue& q, const ocl::Tensor& flows, int h, int w, int factor) {
@@ -75,7 +77,7 @@ ocl::Tensor Cascade::upsampled(ocl::Queue& q, const ScaleState& s) const {
 
 ocl::Tensor Cascade::forward(ocl::Queue& q, const FrameFeatures& left, const FrameFeatures& right,
                              const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters,
-                             CascadeProbe* probe) const {
+                             Tap tap) const {
   ocl::Runtime& rt = *q.runtime;
   if (left.channels() != 256 || left.height() % 8 || left.width() % 8)
     throw std::invalid_argument("BiDAStereo cascade: features must be (256,h,w) per frame with h, w divisible by 8, got " +
@@ -112,44 +114,27 @@ ocl::Tensor Cascade::forward(ocl::Queue& q, const FrameFeatures& left, const Fra
     const int count = factor > 1 ? iters / 2 : iters;
     for (int itr = 0; itr < count; ++itr) {
       const ops::CorrWindow window = itr % 2 == 0 ? ops::CorrWindow::Row1x9 : ops::CorrWindow::Box3x3;
-      const bool record = itr == 0 && probe && probe->updateCalls;
-      CascadeProbe::UpdateCall call;
-      if (record) {
-        call.net = perFrame(q, s.net());
-        call.inp = perFrame(q, s.inp());
-        call.flow = copyOf(q, s.disp);
-        call.mhs = copyOf(q, s.hiddenState());
-        call.corr = ocl::Tensor(rt, {frames, kCorr, h, w});
-      }
+      // The golden keeps the first update_block call of each scale.
+      const Tap call = itr == 0 ? tap.prefixed("update_s" + std::to_string(4 * factor) + "_") : Tap();
+      call("net", [&] { return perFrame(q, s.net()); });
+      call("inp", [&] { return perFrame(q, s.inp()); });
+      call(q, "flow", s.disp);
+      call(q, "mhs", s.hiddenState());
       const int chunk = frameChunk(chunk_, int64_t(h) * w);
       for (int t0 = 0; t0 < frames; t0 += chunk) {
         const int n = std::min(chunk, frames - t0);
         ocl::Tensor corr(rt, {n, kCorr, h, w});
         tfcl.forward(q, s.disp.items(t0, n), t0, corr, window);
-        if (record) ops::copy(q, corr, call.corr.items(t0, n));
+        call(q, "corr", t0, corr);
         update_.motion(q, s, corr, t0);
       }
       update_.update(q, s);
-      if (record) {
-        call.outNet = perFrame(q, s.net());
-        call.outDelta = perFrame(q, s.delta);
-        call.outMhs = copyOf(q, s.hiddenState());
-        call.outMask = update_.mask(q, s, 0, frames);
-        probe->firstCalls.push_back(std::move(call));
-      }
-      const bool last = itr == count - 1;
-      if (!last && !(probe && probe->predictions)) continue;
-      ocl::Tensor up = upsampled(q, s);
-      if (probe && probe->predictions) {
-        if (factor == 1) {
-          probe->predictionList.push_back(copyOf(q, up));
-        } else {
-          ocl::Tensor full(rt, {frames, 1, 4 * h4, 4 * w4});
-          ops::resizeBilinear(q, up, full, true, static_cast<float>(4 * h4) / up.dim(2));
-          probe->predictionList.push_back(full);
-        }
-      }
-      if (last) (factor == 1 ? output : previousUp) = up;
+      call("out_net", [&] { return perFrame(q, s.net()); });
+      call("out_delta", [&] { return perFrame(q, s.delta); });
+      call(q, "out_mhs", s.hiddenState());
+      call("out_mask", [&] { return update_.mask(q, s, 0, frames); });
+      tap("predictions", [&] { return fullResolution(q, upsampled(q, s), 4 * h4, 4 * w4); });
+      if (itr == count - 1) (factor == 1 ? output : previousUp) = upsampled(q, s);
     }
     previousM = s.hiddenState();
   }

@@ -1,23 +1,10 @@
 #pragma once
-#include <vector>
 
 #include "net/bidastereo/frame_features.h"
 #include "net/bidastereo/update_block.h"
+#include "net/taps.h"
 
 namespace bidacl::net {
-
-// What a cascade run leaves for the tests (no copies are made without one).
-struct CascadeProbe {
-  // Every iteration's prediction, (T,1,H,W) signed x at full resolution, 1/16 first.
-  bool predictions = false;
-  std::vector<ocl::Tensor> predictionList;
-  // The first update_block call of each scale (1/16, 1/8, 1/4), per-frame (T,C,h,w).
-  struct UpdateCall {
-    ocl::Tensor net, inp, corr, flow, mhs, outNet, outMask, outDelta, outMhs;
-  };
-  bool updateCalls = false;
-  std::vector<UpdateCall> firstCalls;
-};
 
 // BiDAStereo's coarse-to-fine refinement (SPEC §3) on one window, from the features and
 // flows at 1/4: iters/2 iterations at 1/16, iters/2 at 1/8, iters at 1/4, the disparity
@@ -31,9 +18,13 @@ class Cascade {
   // left, right: T frames of (256,H/4,W/4) fnet features, H/4 and W/4 divisible by 8;
   // flows (T−1,2,H/4,W/4) in 1/4-resolution pixels (empty when T = 1). Returns (T,1,H,W),
   // the signed x disparity-flow (negative = disparity) after the last iteration.
+  // Taps (golden/bidastereo): predictions, every iteration's (T,1,H,W) at full resolution,
+  // 1/16 first; the first update_block call of each scale as update_s16_*, update_s8_*,
+  // update_s4_*, per frame (T,C,h,w): its inputs net, inp, corr, flow, mhs and outputs
+  // out_net, out_mask, out_delta, out_mhs.
   ocl::Tensor forward(ocl::Queue& q, const FrameFeatures& left, const FrameFeatures& right,
                       const ocl::Tensor& flowsForward, const ocl::Tensor& flowsBackward, int iters,
-                      CascadeProbe* probe = nullptr) const;
+                      Tap tap = {}) const;
 
   const UpdateBlock& updateBlock() const { return update_; }
 

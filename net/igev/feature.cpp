@@ -28,7 +28,7 @@ Feature::Feature(ocl::Runtime& rt, const ParamScope& scope)
       deconv8_4_(rt, scope.sub("deconv8_4"), 64, 24, BlockNorm::Instance),
       conv4_(rt, scope.sub("conv4"), {48, 48, 2, false, 3, 1, BlockNorm::Instance, true}) {}
 
-FeatureMaps Feature::forward(ocl::Queue& q, const ocl::Tensor& image, BackboneTrace* trace) const {
+FeatureMaps Feature::forward(ocl::Queue& q, const ocl::Tensor& image, Tap tap) const {
   ocl::Tensor x(*q.runtime, convStem_.outputShape(image.shape()));
   convStem_.forward(q, image, x, ops::Act::ReLU6);
   const ocl::Tensor x2 = block0_.forward(q, x);
@@ -36,7 +36,9 @@ FeatureMaps Feature::forward(ocl::Queue& q, const ocl::Tensor& image, BackboneTr
   const ocl::Tensor x8 = block2_.forward(q, x4);
   const ocl::Tensor x16 = block3b_.forward(q, block3a_.forward(q, x8));
   const ocl::Tensor x32 = block4_.forward(q, x16);
-  if (trace) *trace = {x, {x2, x4, x8, x16, x32}};
+  tap(q, "mnv2_stem", x);
+  for (const auto& [b, t] : {std::pair{0, &x2}, {1, &x4}, {2, &x8}, {3, &x16}, {4, &x32}})
+    tap(q, "mnv2_block" + std::to_string(b), *t);
   FeatureMaps f;
   f.x32 = x32;
   f.x16 = deconv32_16_.forward(q, x32, x16);

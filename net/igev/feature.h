@@ -1,8 +1,8 @@
 #pragma once
-#include <array>
 
 #include "net/igev/conv2x.h"
 #include "net/igev/mobilenet_v2.h"
+#include "net/taps.h"
 
 namespace bidacl::net::igev {
 
@@ -12,20 +12,15 @@ struct FeatureMaps {
   ocl::Tensor x4, x8, x16, x32;
 };
 
-// The backbone's intermediate outputs, for the parity tests.
-struct BackboneTrace {
-  ocl::Tensor stem;                 // conv_stem + bn1 + act1, 32 @ 1/2
-  std::array<ocl::Tensor, 5> block;  // block0 … block4
-};
-
 // `feature.`, class Feature: timm's MobileNetV2-1.0 stem and first six stages (grouped
 // as block0 … block4, SPEC-IGEV §2.1) and the up-sampling path deconv32_16, deconv16_8,
 // deconv8_4 (Conv2x_IN) and conv4 (BasicConv_IN).
 class Feature {
  public:
   Feature(ocl::Runtime& rt, const ParamScope& scope);
-  // image (1,3,H,W) normalised to −1..1, H and W divisible by 32.
-  FeatureMaps forward(ocl::Queue& q, const ocl::Tensor& image, BackboneTrace* trace = nullptr) const;
+  // image (1,3,H,W) normalised to −1..1, H and W divisible by 32. Taps: the backbone's
+  // outputs mnv2_stem (conv_stem + bn1 + act1, 32 @ 1/2), mnv2_block0 … mnv2_block4.
+  FeatureMaps forward(ocl::Queue& q, const ocl::Tensor& image, Tap tap = {}) const;
 
  private:
   ops::Conv2d convStem_;

@@ -11,7 +11,7 @@
 
 namespace bidacl::net {
 namespace {
-constexpr int kGroups = 8, kLevels = 2, kGeoChannels = kLevels * 9 * (8 + 1);
+constexpr int kGroups = 8, kGeoChannels = IgevStereo::kCorrLevels * 9 * (8 + 1);
 
 ops::Conv2d contextConv(ocl::Runtime& rt, const ParamScope& s) {
   return ops::Conv2d(rt, s.get("weight", {384, 128, 3, 3}), s.get("bias", {384}));
@@ -31,6 +31,12 @@ ocl::Tensor concat(ocl::Queue& q, const ocl::Tensor& a, const ocl::Tensor& b) {
   ocl::Tensor out(*q.runtime, {a.dim(0), a.dim(1) + b.dim(1), a.dim(2), a.dim(3)});
   ops::concatChannels(q, {a, b}, out);
   return out;
+}
+
+// The maps as <name>_4, <name>_8, <name>_16, <name>_32.
+void tapMaps(ocl::Queue& q, const Tap& tap, const std::string& name, const igev::FeatureMaps& f) {
+  for (const auto& [scale, t] : {std::pair{4, &f.x4}, {8, &f.x8}, {16, &f.x16}, {32, &f.x32}})
+    tap(q, name + "_" + std::to_string(scale), *t);
 }
 }  // namespace
 
@@ -84,21 +90,33 @@ ocl::Tensor IgevStereo::initialDispUp(ocl::Queue& q, const ocl::Tensor& featureL
 // pool as soon as its consumer is enqueued (launches track their buffers), so the next
 // volume of that size reuses it.
 ocl::Tensor IgevStereo::geometryVolume(ocl::Queue& q, const ocl::Tensor& matchLeft, const ocl::Tensor& matchRight,
-                                       const igev::FeatureMaps& left, IgevTrace* trace) const {
+                                       const igev::FeatureMaps& left, Tap tap) const {
   ocl::Tensor cost;
   {
     ocl::Tensor gwc(*q.runtime, {1, kGroups, kMaxDisp / 4, matchLeft.dim(2), matchLeft.dim(3)});
     ops::groupwiseCorrelation(q, matchLeft, matchRight, gwc, kGroups);
+    tap(q, "gwc_volume", gwc);
     cost = corrStem_.forward(q, gwc);
-    if (trace) trace->gwcVolume = gwc;
   }
   corrFeatureAtt_.apply(q, cost, left.x4);
-  if (trace) trace->hourglassInput = cost;
+  tap(q, "hourglass_input", cost);
   return costAgg_.forward(q, cost, left);
 }
 
+ocl::Tensor IgevStereo::upsampledDisparity(ocl::Queue& q, const ocl::Tensor& maskFeat, const ocl::Tensor& stem2x,
+                                           const ocl::Tensor& disp, Tap tap) const {
+  const ocl::Tensor xspx = spx2Gru_.forward(q, maskFeat, stem2x);
+  tap(q, "spx_2_gru_out", xspx);
+  ocl::Tensor spxLogits(*q.runtime, spxGru_.outputShape(xspx.shape()));
+  spxGru_.forward(q, xspx, spxLogits);
+  tap(q, "spx_gru_logits", spxLogits);
+  ocl::Tensor up(*q.runtime, {1, 1, spxLogits.dim(2), spxLogits.dim(3)});
+  ops::contextUpsample(q, disp, spxLogits, up, 4, 4.f);
+  return up;
+}
+
 ocl::Tensor IgevStereo::forwardPadded(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,
-                                      IgevTrace* trace) const {
+                                      Tap tap) const {
   ocl::Runtime& rt = *q.runtime;
   if (left.rank() != 4 || left.dim(0) != 1 || left.dim(1) != 3 || left.shape() != right.shape() ||
       left.dim(2) % 32 != 0 || left.dim(3) % 32 != 0 || left.dim(2) == 0 || left.dim(3) == 0)
@@ -106,18 +124,16 @@ ocl::Tensor IgevStereo::forwardPadded(ocl::Queue& q, const ocl::Tensor& left, co
                                 ocl::shapeString(left.shape()) + " and " + ocl::shapeString(right.shape()));
   if (iters < 1) throw std::invalid_argument("IgevStereo: iters must be at least 1, got " + std::to_string(iters));
   const ocl::Tensor image1 = normalised(q, left), image2 = normalised(q, right);
-  igev::FeatureMaps fl = feature_.forward(q, image1, trace ? &trace->backboneLeft : nullptr);
-  const igev::FeatureMaps fr = feature_.forward(q, image2);
+  igev::FeatureMaps fl = feature_.forward(q, image1, tap.suffixed("_left"));
+  const igev::FeatureMaps fr = feature_.forward(q, image2, tap.suffixed("_right"));
+  tapMaps(q, tap, "feature_left", fl);
+  tapMaps(q, tap, "feature_right", fr);
   const ocl::Tensor stem2x = runStem(q, stem2_, image1), stem4x = runStem(q, stem4_, stem2x);
   const ocl::Tensor stem2y = runStem(q, stem2_, image2), stem4y = runStem(q, stem4_, stem2y);
-  if (trace) {
-    trace->featureLeft = fl;
-    trace->featureRight = fr;
-    trace->stem2x = stem2x;
-    trace->stem4x = stem4x;
-    trace->stem2y = stem2y;
-    trace->stem4y = stem4y;
-  }
+  tap(q, "stem_2x", stem2x);
+  tap(q, "stem_4x", stem4x);
+  tap(q, "stem_2y", stem2y);
+  tap(q, "stem_4y", stem4y);
   const ocl::Tensor left0 = concat(q, fl.x4, stem4x), right0 = concat(q, fr.x4, stem4y);
   const auto match = [&](const ocl::Tensor& f0) {
     const ocl::Tensor c = conv_.forward(q, f0);
@@ -126,26 +142,22 @@ ocl::Tensor IgevStereo::forwardPadded(ocl::Queue& q, const ocl::Tensor& left, co
     return m;
   };
   const ocl::Tensor matchLeft = match(left0), matchRight = match(right0);
+  tap(q, "match_left", matchLeft);
+  tap(q, "match_right", matchRight);
 
   const int64_t D = kMaxDisp / 4, h = matchLeft.dim(2), w = matchLeft.dim(3);
   fl.x4 = left0;
-  const ocl::Tensor geoVolume = geometryVolume(q, matchLeft, matchRight, fl, trace);
+  const ocl::Tensor geoVolume = geometryVolume(q, matchLeft, matchRight, fl, tap);
+  tap(q, "geo_encoding_volume", geoVolume);
 
   ocl::Tensor logits(rt, {1, 1, D, h, w});
   classifier_.forward(q, geoVolume, logits);
   ocl::Tensor disp(rt, {1, 1, h, w});
   ops::disparityRegression(q, logits.reshaped({1, D, h, w}), disp);
-  if (trace) {
-    trace->matchLeft = matchLeft;
-    trace->matchRight = matchRight;
-    trace->geoEncodingVolume = geoVolume;
-    trace->classifierLogits = logits.reshaped({1, D, h, w});
-    ocl::Tensor d0(rt, disp.shape());
-    ops::copy(q, disp, d0);
-    trace->initDisp = d0;
-    trace->dispLow = {d0};
-    if (trace->wantInitDispUp) trace->initDispUp = initialDispUp(q, left0, stem2x, disp);
-  }
+  tap(q, "classifier_logits", logits.reshaped({1, D, h, w}));
+  tap(q, "init_disp", disp);
+  tap(q, "disp_low_iters", disp);
+  tap("init_disp_up", [&] { return initialDispUp(q, left0, stem2x, disp); });
 
   const auto cnet = cnet_.forward(q, image1);
   igev::GruLevels levels;
@@ -156,48 +168,22 @@ ocl::Tensor IgevStereo::forwardPadded(ocl::Queue& q, const ocl::Tensor& left, co
     ops::activation(q, cnet[l][1], inp, ops::Act::ReLU);
     levels.context[l] = ocl::Tensor(rt, contextZqr_[l].outputShape(inp.shape()));
     contextZqr_[l].forward(q, inp, levels.context[l]);
+    for (int k = 0; k < 2; ++k) tap(q, "cnet_l" + std::to_string(l) + "_" + std::to_string(k), cnet[l][k]);
   }
-  if (trace) trace->cnet = cnet;
 
-  const ops::GeoEncodingPyramid geo = ops::geoEncodingPyramid(q, geoVolume, matchLeft, matchRight, kLevels);
-  if (trace && trace->geoProbeDisp) {
-    trace->geoProbeOut = ocl::Tensor(rt, {1, kGeoChannels, h, w});
-    ops::geoEncodingLookup(q, geo, *trace->geoProbeDisp, trace->geoProbeOut);
-  }
+  const ops::GeoEncodingPyramid geo = ops::geoEncodingPyramid(q, geoVolume, matchLeft, matchRight, kCorrLevels);
   ocl::Tensor geoFeat(rt, {1, kGeoChannels, h, w}), maskFeat(rt, {1, 32, h, w});
-  ocl::Tensor up;
   for (int it = 0; it < iters; ++it) {
     ops::geoEncodingLookup(q, geo, disp, geoFeat);
-    if (trace && it == 0) {
-      trace->geoFeatIter0 = ocl::Tensor(rt, geoFeat.shape());
-      ops::copy(q, geoFeat, trace->geoFeatIter0);
-    }
+    const Tap first = it == 0 ? tap : Tap();
+    first(q, "geo_feat_iter0", geoFeat);
     updateBlock_.step(q, levels, geoFeat, disp, maskFeat);
-    if (trace && it == 0)
-      for (int l = 0; l < 3; ++l) {
-        trace->netIter1[l] = ocl::Tensor(rt, levels.net[l].shape());
-        ops::copy(q, levels.net[l], trace->netIter1[l]);
-      }
-    if (trace) {
-      ocl::Tensor d(rt, disp.shape());
-      ops::copy(q, disp, d);
-      trace->dispLow.push_back(d);
-    }
-    if (!trace && it < iters - 1) continue;
-    const ocl::Tensor xspx = spx2Gru_.forward(q, maskFeat, stem2x);
-    ocl::Tensor spxLogits(rt, spxGru_.outputShape(xspx.shape()));
-    spxGru_.forward(q, xspx, spxLogits);
-    up = ocl::Tensor(rt, {1, 1, spxLogits.dim(2), spxLogits.dim(3)});
-    ops::contextUpsample(q, disp, spxLogits, up, 4, 4.f);
-    if (trace) {
-      trace->dispUp.push_back(up);
-      trace->maskFeat = ocl::Tensor(rt, maskFeat.shape());
-      ops::copy(q, maskFeat, trace->maskFeat);
-      trace->spx2GruOut = xspx;
-      trace->spxGruLogits = spxLogits;
-    }
+    for (int l = 0; l < 3; ++l) first(q, "net_l" + std::to_string(l) + "_iter1", levels.net[l]);
+    tap(q, "disp_low_iters", disp);
+    tap("disp_up_iters", [&] { return upsampledDisparity(q, maskFeat, stem2x, disp, Tap()); });
   }
-  return up;
+  tap(q, "mask_feat_4", maskFeat);
+  return upsampledDisparity(q, maskFeat, stem2x, disp, tap);
 }
 
 ocl::Tensor IgevStereo::forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters) const {

@@ -7,6 +7,7 @@
 #include "net/ops/convex_upsample.h"
 #include "net/ops/correlation.h"
 #include "net/ops/elementwise.h"
+#include "net/raft_family/input_pair.h"
 
 namespace bidacl::net {
 namespace {
@@ -50,24 +51,18 @@ ops::Padding Raft::padding(int64_t h, int64_t w) {
 bool Raft::volumeFits(int64_t h8, int64_t w8) { return h8 * w8 * h8 * w8 <= kVolumeLimit; }
 
 ocl::Tensor Raft::forward(ocl::Queue& q, const ocl::Tensor& image1, const ocl::Tensor& image2, int iters,
-                          Trace* trace) const {
-  const ocl::Shape& s = image1.shape();
-  if (s.size() != 4 || s[0] != 1 || s[1] != 3 || image2.shape() != s)
-    throw std::invalid_argument("Raft: images must be two (1,3,H,W) tensors of one size, got " +
-                                ocl::shapeString(s) + " and " + ocl::shapeString(image2.shape()));
-  if (iters < 1) throw std::invalid_argument("Raft: iters must be at least 1, got " + std::to_string(iters));
+                          Tap tap) const {
+  const InputPair in = inputPair(q, "Raft", image1, image2, iters, padding);
+  const ocl::Tensor& images = in.images;
   ocl::Runtime& rt = *q.runtime;
-  const ops::Padding pad = padding(s[2], s[3]);
-  const ocl::Shape padded = ops::paddedShape(s, pad);
-  ocl::Tensor images(rt, {2, 3, padded[2], padded[3]});
-  ops::pad(q, image1, images.items(0, 1), pad);
-  ops::pad(q, image2, images.items(1, 1), pad);
-  ops::affine(q, images, images, 2.f / 255.f, -1.f);
 
   // One image at a time (instance norm is per item, so the result is the release's
   // batched one): the full-resolution stem maps of only one image are alive at once.
   const ocl::Tensor f1 = fnet_.forward(q, images.items(0, 1)), f2 = fnet_.forward(q, images.items(1, 1));
   const ocl::Tensor cnet = cnet_.forward(q, images.items(0, 1));
+  tap(q, "fnet1", f1);
+  tap(q, "fnet2", f2);
+  tap(q, "cnet", cnet);
   const int64_t h8 = cnet.dim(2), w8 = cnet.dim(3);
   using UB = raft::BasicUpdateBlock;
   ocl::Tensor h(rt, {1, UB::kHidden, h8, w8}), hx(rt, {1, UB::kInputChannels, h8, w8});
@@ -90,13 +85,10 @@ ocl::Tensor Raft::forward(ocl::Queue& q, const ocl::Tensor& image1, const ocl::T
     updateBlock_.forward(q, h, hx, corr, flow);
   }
   const ocl::Tensor mask = updateBlock_.upsampleMask(q, h);
-  ocl::Tensor up(rt, {1, 2, padded[2], padded[3]});
+  tap(q, "flow_low", flow);
+  ocl::Tensor up(rt, {1, 2, images.dim(2), images.dim(3)});
   ops::convexUpsample(q, flow, mask, up, 8, 8.f);
-  if (trace) *trace = {f1, f2, cnet, flow};
-  if (pad.none()) return up;
-  ocl::Tensor out(rt, {1, 2, s[2], s[3]});
-  ops::unpad(q, up, out, pad);
-  return out;
+  return in.cropped(q, up);
 }
 
 }  // namespace bidacl::net

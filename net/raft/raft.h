@@ -2,6 +2,7 @@
 #include "net/ops/pad.h"
 #include "net/raft/basic_update_block.h"
 #include "net/raft_family/basic_encoder.h"
+#include "net/taps.h"
 
 namespace bidacl::net {
 
@@ -19,18 +20,12 @@ class Raft {
   // 128 pixels (NaN) or 0 below 64: smaller inputs are padded up to this (replicate).
   static constexpr int kMinimumSize = 128;
 
-  // Intermediates for the tests (golden/raft), at the padded size.
-  struct Trace {
-    ocl::Tensor fnet1, fnet2;  // (1,256,H/8,W/8)
-    ocl::Tensor cnet;          // (1,256,H/8,W/8) before the tanh / ReLU split
-    ocl::Tensor flowLow;       // (1,2,H/8,W/8) after the last iteration
-  };
-
   Raft(ocl::Runtime& rt, const ParamScope& scope, RaftCorrelation correlation = RaftCorrelation::Auto);
 
-  // image1/2 (1,3,H,W) RGB 0..255 → flow image1→image2 (1,2,H,W) in pixels.
+  // image1/2 (1,3,H,W) RGB 0..255 → flow image1→image2 (1,2,H,W) in pixels. Taps
+  // (golden/raft): fnet1, fnet2, cnet (before the tanh / ReLU split), flow_low.
   ocl::Tensor forward(ocl::Queue& q, const ocl::Tensor& image1, const ocl::Tensor& image2, int iters = 20,
-                      Trace* trace = nullptr) const;
+                      Tap tap = {}) const;
 
   // The padding forward applies: InputPadder to /8, and up to kMinimumSize.
   static ops::Padding padding(int64_t h, int64_t w);

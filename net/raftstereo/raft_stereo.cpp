@@ -5,7 +5,7 @@
 #include "net/ops/convex_upsample.h"
 #include "net/ops/correlation.h"
 #include "net/ops/elementwise.h"
-#include "net/ops/pad.h"
+#include "net/raft_family/input_pair.h"
 
 namespace bidacl::net {
 namespace {
@@ -39,24 +39,20 @@ RaftStereo::RaftStereo(ocl::Runtime& rt, const ParamScope& scope)
       updateBlock_(rt, scope.sub("update_block"), kCorrChannels) {}
 
 ocl::Tensor RaftStereo::forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters,
-                                Trace* trace) const {
-  const ocl::Shape& s = left.shape();
-  if (s.size() != 4 || s[0] != 1 || s[1] != 3 || right.shape() != s)
-    throw std::invalid_argument("RaftStereo: images must be two (1,3,H,W) tensors of one size, got " +
-                                ocl::shapeString(s) + " and " + ocl::shapeString(right.shape()));
-  if (iters < 1) throw std::invalid_argument("RaftStereo: iters must be at least 1, got " + std::to_string(iters));
+                                Tap tap) const {
+  const InputPair in = inputPair(q, "RaftStereo", left, right, iters,
+                                 [](int64_t h, int64_t w) { return ops::inputPadderPadding(h, w, kDivisor); });
+  const ocl::Tensor& images = in.images;
   ocl::Runtime& rt = *q.runtime;
-  const ops::Padding pad = ops::inputPadderPadding(s[2], s[3], kDivisor);
-  const ocl::Shape padded = ops::paddedShape(s, pad);
-  ocl::Tensor images(rt, {2, 3, padded[2], padded[3]});
-  ops::pad(q, left, images.items(0, 1), pad);
-  ops::pad(q, right, images.items(1, 1), pad);
-  ops::affine(q, images, images, 2.f / 255.f, -1.f);
 
   const auto cnet = cnet_.forward(q, images.items(0, 1));
   // One image at a time (instance norm is per item, so the result is the release's
   // batched one): the full-resolution stem maps of only one image are alive at once.
   const ocl::Tensor f1 = fnet_.forward(q, images.items(0, 1)), f2 = fnet_.forward(q, images.items(1, 1));
+  tap(q, "fnet_left", f1);
+  tap(q, "fnet_right", f2);
+  for (int l = 0; l < 3; ++l)
+    for (int k = 0; k < 2; ++k) tap(q, "cnet_l" + std::to_string(l) + "_" + std::to_string(k), cnet[l][k]);
 
   std::array<ocl::Tensor, 3> hidden, context;
   for (int l = 0; l < 3; ++l) {
@@ -79,13 +75,10 @@ ocl::Tensor RaftStereo::forward(ocl::Queue& q, const ocl::Tensor& left, const oc
     updateBlock_.forward(q, hidden, buffers, context, corr, flow);
   }
   const ocl::Tensor mask = updateBlock_.upsampleMask(q, hidden[0]);
-  ocl::Tensor up(rt, {1, 1, padded[2], padded[3]});
+  tap(q, "flow_low", flow);
+  ocl::Tensor up(rt, {1, 1, images.dim(2), images.dim(3)});
   ops::convexUpsample(q, flow.channels(0, 1), mask, up, 4, 4.f);
-  if (trace) *trace = {f1, f2, cnet, flow};
-  if (pad.none()) return up;
-  ocl::Tensor out(rt, {1, 1, s[2], s[3]});
-  ops::unpad(q, up, out, pad);
-  return out;
+  return in.cropped(q, up);
 }
 
 }  // namespace bidacl::net

@@ -5,6 +5,7 @@
 #include "net/raft_family/basic_encoder.h"
 #include "net/raft_family/multi_basic_encoder.h"
 #include "net/raftstereo/basic_multi_update_block.h"
+#include "net/taps.h"
 
 namespace bidacl::net {
 
@@ -16,18 +17,13 @@ class RaftStereo {
  public:
   static constexpr int kDivisor = 32;
 
-  // Intermediates for the tests (golden/raftstereo), at the padded size.
-  struct Trace {
-    ocl::Tensor fnetLeft, fnetRight;                  // (1,256,H/4,W/4)
-    std::array<std::array<ocl::Tensor, 2>, 3> cnet;   // [level][0 hidden init, 1 context] before tanh / ReLU
-    ocl::Tensor flowLow;                              // (1,2,H/4,W/4) after the last iteration
-  };
-
   RaftStereo(ocl::Runtime& rt, const ParamScope& scope);
 
   // left/right (1,3,H,W) RGB 0..255 → (1,1,H,W) x-flow left→right (negative = −disparity).
+  // Taps (golden/raftstereo): fnet_left, fnet_right, cnet_l<level>_<0 hidden init,
+  // 1 context> (before tanh / ReLU), flow_low.
   ocl::Tensor forward(ocl::Queue& q, const ocl::Tensor& left, const ocl::Tensor& right, int iters = 32,
-                      Trace* trace = nullptr) const;
+                      Tap tap = {}) const;
 
  private:
   BasicEncoder fnet_;

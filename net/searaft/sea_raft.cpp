@@ -67,7 +67,7 @@ void SeaRaft::upsample(ocl::Queue& q, const ocl::Tensor& net, const ocl::Tensor&
 }
 
 void SeaRaft::flow(ocl::Queue& q, const ocl::Tensor& pair, const ocl::Tensor& fmap1, const ocl::Tensor& fmap2,
-                   int iters, const ocl::Tensor& out, SeaRaftTrace* trace) const {
+                   int iters, const ocl::Tensor& out, Tap tap) const {
   if (iters < 0) throw std::invalid_argument("SeaRaft: iters must be ≥ 0, got " + std::to_string(iters));
   if (pair.rank() != 4 || pair.dim(0) != 1 || pair.dim(1) != 6 || pair.dim(2) % 8 || pair.dim(3) % 8)
     throw std::invalid_argument("SeaRaft: the normalised pair must be (1,6,H,W) with H, W divisible by 8, got " +
@@ -88,13 +88,12 @@ void SeaRaft::flow(ocl::Queue& q, const ocl::Tensor& pair, const ocl::Tensor& fm
   flowHead_.forward(q, net, head);
   ops::copy(q, head.channels(0, 2), flow8);
   const ocl::Tensor info8 = head.channels(2, 4);
-  auto traceStep = [&](bool last) {
-    if (!trace) return;
-    trace->flows.emplace_back(rt, ocl::Shape{1, 2, H, W});
-    if (last) trace->info = ocl::Tensor(rt, {1, 4, H, W});
-    upsample(q, net, flow8, &info8, trace->flows.back(), last ? &trace->info : nullptr);
+  const auto upsampledFlow = [&] {
+    ocl::Tensor up(rt, {1, 2, H, W});
+    upsample(q, net, flow8, nullptr, up, nullptr);
+    return up;
   };
-  traceStep(iters == 0);
+  tap("flow_all", upsampledFlow);
 
   std::optional<ops::CorrPyramid> volume;
   std::optional<ops::CorrFeatures> windows;
@@ -109,13 +108,18 @@ void SeaRaft::flow(ocl::Queue& q, const ocl::Tensor& pair, const ocl::Tensor& fm
     updateBlock_.forward(q, state, corr, flow8);
     flowHead_.forward(q, net, head);
     ops::axpby(q, flow8, head.channels(0, 2), flow8);  // info8 (channels 2–5) is replaced, not accumulated
-    traceStep(it + 1 == iters);
+    tap("flow_all", upsampledFlow);
   }
+  tap("info", [&] {
+    ocl::Tensor up(rt, {1, 4, H, W});
+    upsample(q, net, flow8, &info8, ocl::Tensor(rt, {1, 2, H, W}), &up);
+    return up;
+  });
   upsample(q, net, flow8, nullptr, out, nullptr);
 }
 
 ocl::Tensor SeaRaft::forward(ocl::Queue& q, const ocl::Tensor& image1, const ocl::Tensor& image2, int iters,
-                             SeaRaftTrace* trace) const {
+                             Tap tap) const {
   requireImage(image1, "image1", 1);
   requireImage(image2, "image2", 1);
   ocl::Runtime& rt = image1.runtime();
@@ -138,18 +142,11 @@ ocl::Tensor SeaRaft::forward(ocl::Queue& q, const ocl::Tensor& image1, const ocl
     fmap2 = both.items(1, 1);
   }
   ocl::Tensor flow(rt, {1, 2, H, W});
-  this->flow(q, pair, fmap1, fmap2, iters, flow, trace);
+  this->flow(q, pair, fmap1, fmap2, iters, flow, tap);
   if (pad.none()) return flow;
-  auto cropped = [&](const ocl::Tensor& x) {
-    ocl::Tensor c(rt, {x.dim(0), x.dim(1), image1.dim(2), image1.dim(3)});
-    ops::unpad(q, x, c, pad);
-    return c;
-  };
-  if (trace) {
-    for (auto& f : trace->flows) f = cropped(f);
-    trace->info = cropped(trace->info);
-  }
-  return cropped(flow);
+  ocl::Tensor cropped(rt, {1, 2, image1.dim(2), image1.dim(3)});
+  ops::unpad(q, flow, cropped, pad);
+  return cropped;
 }
 
 }  // namespace bidacl::net

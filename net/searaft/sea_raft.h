@@ -1,9 +1,8 @@
 #pragma once
-#include <vector>
-
 #include "net/searaft/basic_update_block.h"
 #include "net/searaft/conv_head.h"
 #include "net/searaft/res_net_fpn.h"
+#include "net/taps.h"
 
 namespace bidacl::net {
 
@@ -12,12 +11,6 @@ namespace bidacl::net {
 // computes each window from the features at lookup time; Auto picks the volume while
 // it is small (h·w ≤ 2048 at 1/8, e.g. 256×512), where it is also faster for 4 lookups.
 enum class CorrPath { Auto, Volume, Features };
-
-// What SeaRaft::forward can report besides the final flow (tests).
-struct SeaRaftTrace {
-  std::vector<ocl::Tensor> flows;  // (1,2,H,W) after the init and after each iteration
-  ocl::Tensor info;                // (1,4,H,W) the last info (mixture weights 2, log b 2)
-};
 
 // SEA-RAFT-S (SPEC §5): `cnet` ResNetFPN on the image pair, `init_conv`, `flow_head`,
 // `upsample_weight`, `fnet` ResNetFPN on each image, `update_block`, 4 iterations.
@@ -30,9 +23,10 @@ class SeaRaft {
           CorrPath corr = CorrPath::Auto);
 
   // image1, image2 (1,3,H,W) RGB 0..255 → flow image1→image2 (1,2,H,W); pads to /8
-  // (InputPadder, replicate) and crops back. Refuses inputs below 64×64.
+  // (InputPadder, replicate) and crops back. Refuses inputs below 64×64. Taps: those of
+  // flow, at the padded size.
   ocl::Tensor forward(ocl::Queue& q, const ocl::Tensor& image1, const ocl::Tensor& image2, int iters = 4,
-                      SeaRaftTrace* trace = nullptr) const;
+                      Tap tap = {}) const;
 
   // The same in pieces, for callers that reuse each image's features across pairs
   // (BiDAStabilizer). Sizes divisible by 8, at least 64.
@@ -42,9 +36,10 @@ class SeaRaft {
   // N = 1 with batch statistics.
   ocl::Tensor features(ocl::Queue& q, const ocl::Tensor& images) const;
   // The flow of a normalised pair with its images' features, written to out (1,2,H,W)
-  // (a view is fine); the trace, if any, gets full-size (H,W) tensors.
+  // (a view is fine). Taps (golden/searaft), full size: flow_all, (iters+1,2,H,W) after the
+  // init and after each iteration; info, (1,4,H,W) the last (mixture weights 2, log b 2).
   void flow(ocl::Queue& q, const ocl::Tensor& pair, const ocl::Tensor& fmap1, const ocl::Tensor& fmap2, int iters,
-            const ocl::Tensor& out, SeaRaftTrace* trace = nullptr) const;
+            const ocl::Tensor& out, Tap tap = {}) const;
 
  private:
   void upsample(ocl::Queue& q, const ocl::Tensor& net, const ocl::Tensor& flow8, const ocl::Tensor* info8,

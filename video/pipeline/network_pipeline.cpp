@@ -273,10 +273,13 @@ RunReport runNetwork(ocl::Runtime& rt, int height, int width, const FrameLoader&
 }
 
 bool isOutOfMemory(const std::exception& e) {
-  const std::string what = e.what();
-  for (const char* code : {"CL_MEM_OBJECT_ALLOCATION_FAILURE", "CL_OUT_OF_RESOURCES", "CL_OUT_OF_HOST_MEMORY"})
-    if (what.find(code) != std::string::npos) return true;
-  return dynamic_cast<const std::bad_alloc*>(&e) != nullptr;
+  return ocl::anyInChain(e, [](const std::exception& x) {
+    if (dynamic_cast<const std::bad_alloc*>(&x)) return true;
+    const auto* cl = dynamic_cast<const ocl::ClError*>(&x);
+    if (!cl) return false;
+    const int code = cl->code();
+    return code == CL_MEM_OBJECT_ALLOCATION_FAILURE || code == CL_OUT_OF_RESOURCES || code == CL_OUT_OF_HOST_MEMORY;
+  });
 }
 
 }  // namespace bidacl::pipeline

@@ -93,8 +93,9 @@ net::WindowPlan pairGroups(int frames, int length);
 RunReport runNetwork(ocl::Runtime& rt, int height, int width, const FrameLoader& load, const NetworkStages& stages,
                      const NetworkRunOptions& options);
 
-// Whether an exception is the device (or the pool's --max-memory budget) running out
-// of memory, which a smaller window may avoid.
+// Whether an exception, or one nested inside it (a graph node's NodeError), is the
+// device (or the pool's --max-memory budget) running out of memory, which a smaller
+// window may avoid: a ClError with an out-of-memory code, or std::bad_alloc.
 bool isOutOfMemory(const std::exception& e);
 
 }  // namespace bidacl::pipeline
