@@ -5,7 +5,7 @@
 
 namespace bidacl::net {
 
-// BiDAStabilizer (SPEC §2): SEA-RAFT-S flows between neighbouring frames (`raft.model.`,
+// BiDAStabilizer (models/core/bidastabilizer.py): SEA-RAFT-S flows between neighbouring frames (`raft.model.`,
 // batch-statistics norm), then the temporal part: neighbour alignment of the disparities,
 // `feat_extract`, the backward and forward recurrences (`backward_resblocks`,
 // `forward_resblocks`) and the per-frame head (`fusion`, `conv_hr`, `conv_last`).

@@ -6,11 +6,11 @@
 
 namespace bidacl::net {
 
-// BiDAStereo's coarse-to-fine refinement (SPEC §3) on one window, from the features and
-// flows at 1/4: iters/2 iterations at 1/16, iters/2 at 1/8, iters at 1/4, the disparity
-// and M carried across scales, net and inp restarting from the pooled context. The
-// per-frame work (TFCL, the motion encoder, the masks) runs up to `frameChunk` frames at
-// a time (fewer for large frames, frame_chunk.h), so its temporaries do not grow with T.
+// BiDAStereo's coarse-to-fine refinement (models/core/bidastereo.py, BiDAStereo.forward) on one window,
+// from the features and flows at 1/4: iters/2 iterations at 1/16, iters/2 at 1/8, iters at 1/4, the
+// disparity and M carried across scales, net and inp restarting from the pooled context. The per-frame
+// work (TFCL, the motion encoder, the masks) runs up to `frameChunk` frames at a time (fewer for large
+// frames, frame_chunk.h), so its temporaries do not grow with T.
 class Cascade {
  public:
   Cascade(ocl::Runtime& rt, const ParamScope& scope, int frameChunk = 4);

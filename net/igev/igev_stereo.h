@@ -9,7 +9,8 @@
 
 namespace bidacl::net {
 
-// IGEV-Stereo, release configuration (SPEC-IGEV): MobileNetV2 features, group-wise
+// IGEV-Stereo, release configuration (third_party/IGEV-Stereo/core/igev_stereo.py
+// and the wrapper models/igev_stereo_model.py): MobileNetV2 features, group-wise
 // correlation volume filtered by a 3-D hourglass into the geometry-encoding volume,
 // initial disparity by soft-argmin, then ConvGRU iterations on the combined geo-encoding
 // lookups, context upsampling of the last disparity.

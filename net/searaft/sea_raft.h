@@ -12,7 +12,7 @@ namespace bidacl::net {
 // it is small (h·w ≤ 2048 at 1/8, e.g. 256×512), where it is also faster for 4 lookups.
 enum class CorrPath { Auto, Volume, Features };
 
-// SEA-RAFT-S (SPEC §5): `cnet` ResNetFPN on the image pair, `init_conv`, `flow_head`,
+// SEA-RAFT-S (third_party/SEA-RAFT/core/raft.py): `cnet` ResNetFPN on the image pair, `init_conv`, `flow_head`,
 // `upsample_weight`, `fnet` ResNetFPN on each image, `update_block`, 4 iterations.
 // NormKind::BatchEval is the standalone network (eval mode); NormKind::BatchStatistics
 // is the copy inside BiDAStabilizer (normalised with each call's statistics, SPEC §1).
