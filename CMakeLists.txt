@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 include(cmake/dependencies.cmake)
+include(cmake/sanitize.cmake)
 
 # Kernel sources are compiled into the binary so the tool runs from any directory.
 file(GLOB BIDACL_KERNELS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernels/*.cl)
@@ -34,7 +35,9 @@ target_include_directories(bidacl_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 file(GLOB BIDACL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/video/cli/*.cpp)
 add_executable(bidacl ${BIDACL_CLI_SOURCES})
-target_link_libraries(bidacl PRIVATE bidacl_core)
+# CLI11 (header-only) parses and checks the options; only video/cli/args.cpp includes it.
+find_package(CLI11 2.1 REQUIRED CONFIG)
+target_link_libraries(bidacl PRIVATE bidacl_core CLI11::CLI11)
 
 enable_testing()
 add_subdirectory(tests)

@@ -97,8 +97,8 @@ TEST_CASE("bidacl run with a network method: outputs, and the refusals of bad in
       {input + " --weights " + (v.dir / "none.pth"), "none.pth"},
       {input + " --weights " + v.left + "/000000.png", "000000.png"},
       {input, "needs its checkpoint: give --weights FILE"},
-      {input + " --deterministic-weights --weights x.pth", "--weights x.pth and --deterministic-weights exclude each other"},
-      {input + " --deterministic-weights --iters 0", "--iters must be at least 1"},
+      {input + " --deterministic-weights --weights x.pth", "--weights excludes --deterministic-weights"},
+      {input + " --deterministic-weights --iters 0", "--iters: got '0', expected an integer in [1, 1000]"},
       {input + " --deterministic-weights --chunk 4", "--chunk is for sgbm+filter"},
       {input + " --deterministic-weights --confidence", "--confidence is available for sgbm and sgbm+filter only"},
   };

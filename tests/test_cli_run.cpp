@@ -99,7 +99,7 @@ TEST_CASE("bidacl run refuses bad input with a message and leaves nothing behind
       {"--left " + f.left.string() + " --right " + (f.dir / "short").string(), "holds 4 frames but"},
       {"--left " + f.left.string() + " --right " + (f.dir / "missing").string(), "missing: no such directory"},
       {"--left " + f.left.string() + " --right " + f.right.string() + " --method raft", "--method 'raft' is not available"},
-      {"--left " + f.left.string() + " --right " + f.right.string() + " --depth", "need --focal and --baseline"},
+      {"--left " + f.left.string() + " --right " + f.right.string() + " --depth", "--depth needs the camera: --focal and --baseline, or --calibration"},
       {"--left " + f.left.string() + " --right " + f.right.string() + " --method sgbm --weights x.pth",
        "sgbm is weight-free: --weights is for the network methods"},
       {"--left " + f.left.string() + " --right " + f.right.string() + " --frames 3:9", "outside the 4 frames"},

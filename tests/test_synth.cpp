@@ -404,13 +404,19 @@ TEST_CASE("the dataset writer and the synthetic loader round-trip every stream")
     CHECK_THROWS_AS(seq.flowForward(2), std::out_of_range);
     CHECK_THROWS_AS(seq.flowBackward(0), std::out_of_range);
   }
-  // Sequences do not depend on how many are written; the directory is not overwritten.
+  // Sequences do not depend on how many are written; the directory is not overwritten
+  // (unless asked to, and then replaced as a whole).
   DatasetOptions one = options;
   one.out = dir / "one";
   one.sequences = 1;
   writeDataset(one);
   CHECK(slurp(dir / "one/seq0000/left/000002.png") == slurp(dir / "data/seq0000/left/000002.png"));
-  CHECK(contains(errorOf([&] { writeDataset(options); }), "seq0000 exists"));
+  CHECK(contains(errorOf([&] { writeDataset(options); }), "data: exists and is not empty; give --overwrite"));
+  one.out = options.out;
+  one.overwrite = true;
+  writeDataset(one);
+  CHECK(fs::exists(dir / "data/seq0000"));
+  CHECK_FALSE(fs::exists(dir / "data/seq0001"));
 }
 
 TEST_CASE("datasets are byte-identical per seed and differ between seeds") {
@@ -555,12 +561,12 @@ TEST_CASE("bidacl synth writes a loadable dataset and rejects bad arguments clea
   CHECK(contains(output, "got '64x'"));
   std::tie(code, output) = runTool("synth --out " + dir / "bad" + " --frames 0");
   CHECK(code == 1);
-  CHECK(contains(output, "at least 2 frames"));
+  CHECK(contains(output, "--frames: got '0', expected an integer in [2, 100000]"));
   std::tie(code, output) = runTool("synth --frames 3");
   CHECK(code == 1);
   CHECK(contains(output, "--out DIR is required"));
   std::tie(code, output) = runTool("synth --out " + dir / "bad" + " --frames three");
   CHECK(code == 1);
-  CHECK(contains(output, "--frames expects an integer, got 'three'"));
+  CHECK(contains(output, "--frames: got 'three', expected an integer in [2, 100000]"));
   CHECK(!fs::exists(dir / "bad"));
 }

@@ -66,7 +66,9 @@ TEST_CASE("a truncated or foreign PFM fails with the file's name") {
   TempDir dir;
   io::writePfm(dir / "a.pfm", ramp({1, 4, 4}, 1.f));
   fs::resize_file(dir / "a.pfm", fs::file_size(dir / "a.pfm") - 5);
-  CHECK_THROWS_WITH_AS(io::readPfm(dir / "a.pfm"), doctest::Contains("a.pfm: not a valid PFM file: data ends"),
+  CHECK_THROWS_WITH_AS(io::readPfm(dir / "a.pfm"),
+                       doctest::Contains("a.pfm: not a valid PFM file: the header says 4x4x1 (64 bytes of data), the file "
+                                         "holds 59 bytes after the header"),
                        std::runtime_error);
   std::ofstream(dir / "b.pfm") << "P6\n4 4\n255\n";
   CHECK_THROWS_WITH_AS(io::readPfm(dir / "b.pfm"), doctest::Contains("b.pfm: not a valid PFM file: magic"),
@@ -83,7 +85,9 @@ TEST_CASE(".flo round trip keeps u and v apart") {
   CHECK(back.shape == flow.shape);
   CHECK(back.data == flow.data);
   fs::resize_file(dir / "f.flo", 20);
-  CHECK_THROWS_WITH_AS(io::readFlo(dir / "f.flo"), doctest::Contains("f.flo: .flo data ends"), std::runtime_error);
+  CHECK_THROWS_WITH_AS(io::readFlo(dir / "f.flo"),
+                       doctest::Contains("f.flo: the .flo header says 6x3 (144 bytes of data), the file holds 8 bytes"),
+                       std::runtime_error);
   CHECK_THROWS_AS(io::writeFlo(dir / "g.flo", ramp({3, 2, 2}, 1.f)), std::invalid_argument);
 }
 
@@ -168,18 +172,22 @@ TEST_CASE("an output directory appears only when committed") {
     out.commit();
   }
   CHECK(fs::exists(dir / "run1/0.pfm"));
+  // Into an existing non-empty directory: refused, unless it may be replaced as a whole
+  // (never merged: a file of an earlier run does not stay).
+  std::ofstream(dir / "run1/earlier.txt") << "mine";
+  CHECK_THROWS_WITH_AS(io::OutputDir(dir / "run1"), doctest::Contains("run1: exists and is not empty; give --overwrite"),
+                       std::invalid_argument);
   {
-    // Into an existing directory: same names replaced, other files kept.
-    std::ofstream(dir / "run1/keep.txt") << "mine";
-    io::OutputDir out(dir / "run1");
+    io::OutputDir out(dir / "run1", true);
     io::writePfm(out.path("0.pfm"), ramp({1, 3, 3}, 1.f));
+    CHECK(fs::exists(dir / "run1/earlier.txt"));
     out.commit();
   }
   CHECK(io::readPfm(dir / "run1/0.pfm").shape == ocl::Shape{1, 3, 3});
-  CHECK(fs::exists(dir / "run1/keep.txt"));
+  CHECK_FALSE(fs::exists(dir / "run1/earlier.txt"));
   CHECK(noTemporaries(dir.path));
   std::ofstream(dir / "file") << "x";
-  CHECK_THROWS_WITH_AS(io::OutputDir(dir / "file"), doctest::Contains("exists and is not a directory"), std::runtime_error);
+  CHECK_THROWS_WITH_AS(io::OutputDir(dir / "file"), doctest::Contains("exists and is not a directory"), std::invalid_argument);
 }
 
 TEST_CASE("an atomic file that is not committed leaves nothing behind") {

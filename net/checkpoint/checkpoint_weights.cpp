@@ -1,5 +1,6 @@
 #include "net/checkpoint/checkpoint_weights.h"
 
+#include <cmath>
 #include <unordered_set>
 
 #include "net/checkpoint/error.h"
@@ -44,12 +45,24 @@ ref::HostTensor CheckpointWeights::fetch(const ParamSpec& spec) {
   requested_.push_back(spec);
   if (!spec.read) return {};
   const StoredTensor* chosen = nullptr;
+  std::string chosenKey;
   for (const auto& key : spec.keys) {
     const StoredTensor* t = sd_.find(key);
-    if (t && t->shape() == spec.shape) chosen = t;
+    if (t && t->shape() == spec.shape) {
+      chosen = t;
+      chosenKey = key;
+    }
   }
   if (!chosen) return ref::HostTensor(spec.shape);
-  return ref::HostTensor(spec.shape, chosen->toFloat());
+  std::vector<float> values = chosen->toFloat();
+  // A NaN or infinite weight spreads through every output it touches; refuse it here,
+  // where the tensor and the element can still be named.
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw CheckpointError(sd_.file, chosenKey + " holds " + std::to_string(values[i]) + " at element " +
+                                          std::to_string(i) + " (flat index of shape " + shapeText(spec.shape) +
+                                          "): weights must be finite");
+  return ref::HostTensor(spec.shape, std::move(values));
 }
 
 LoadReport CheckpointWeights::finish() const {

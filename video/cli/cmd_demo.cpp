@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -6,6 +7,7 @@
 #include "video/cli/args.h"
 #include "video/cli/commands.h"
 #include "video/cli/progress.h"
+#include "video/classic/sgbm.h"
 #include "video/datasets/synthetic.h"
 #include "video/io/atomic_file.h"
 #include "video/metrics/dis_flow_source.h"
@@ -20,11 +22,11 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<Option> kOptions = {
-    {"out", true, "bidacl-demo", "where the demo writes its data, outputs and metrics"},
-    {"frames", true, "12", "length of the built-in sequence"},
-    {"size", true, "160x320", "its size HxW"},
-    {"seed", true, "1", "its random scene"},
-    {"device", true, "", "OpenCL device: 'P:D' or part of its name"},
+    {"out", true, "bidacl-demo", "where the demo writes its data, outputs and metrics", nonEmpty()},
+    {"frames", true, "12", "length of the built-in sequence", integer(2, 10000)},
+    {"size", true, "160x320", "its size HxW", nonEmpty()},
+    {"seed", true, "1", "its random scene", integer(0, 2147483647.0)},
+    {"device", true, "", "OpenCL device: 'P:D' or part of its name", nonEmpty()},
     {"quiet", false, "", "no progress on stderr"},
 };
 
@@ -38,6 +40,7 @@ ref::HostTensor runMethod(ocl::Runtime& rt, const datasets::SyntheticSequence& s
   const int T = source->frameCount(), H = source->height(), W = source->width();
   output::OutputOptions o;
   o.dir = outDir;
+  o.overwrite = true;  // the demo's own outputs of an earlier run
   o.preview = true;
   o.sliceRows = {H / 2};
   output::OutputSet outputs(o, T, H, W);
@@ -59,6 +62,21 @@ ref::HostTensor runMethod(ocl::Runtime& rt, const datasets::SyntheticSequence& s
   return all;
 }
 
+// Before anything is rendered: SGBM needs room for its block and search range, and the
+// metrics' DIS flow 12 pixels each way.
+void requireDemoSize(int height, int width, const std::string& size) {
+  const classic::SgbmParams sgbm;
+  constexpr int kDisMinimum = 12;
+  if (width > classic::sgbmDisparityRange(width, sgbm) + sgbm.blockSize && height >= std::max(sgbm.blockSize, kDisMinimum) &&
+      width >= kDisMinimum)
+    return;
+  int minWidth = kDisMinimum;
+  while (minWidth <= classic::sgbmDisparityRange(minWidth, sgbm) + sgbm.blockSize) ++minWidth;
+  throw std::invalid_argument("--size " + size + ": the demo needs frames of at least " +
+                              std::to_string(std::max(sgbm.blockSize, kDisMinimum)) + "x" + std::to_string(minWidth) +
+                              " (HxW): SGBM's block and search range, and the metrics' DIS flow");
+}
+
 int run(const std::vector<std::string>& argv) {
   Args args("demo", kOptions, argv);
   const fs::path out = args.get("out");
@@ -68,6 +86,7 @@ int run(const std::vector<std::string>& argv) {
   std::tie(data.scene.height, data.scene.width) = synth::parseSize(args.get("size"));
   data.scene.frames = args.getInt("frames");
   synth::validate(data);
+  requireDemoSize(data.scene.height, data.scene.width, args.get("size"));
   // The demo replaces its own earlier sequence, and only that.
   const fs::path previous = out / "data" / "seq0000";
   if (fs::exists(previous / "render.json")) fs::remove_all(previous);

@@ -13,6 +13,7 @@
 #include "video/eval/evaluation.h"
 #include "video/eval/report.h"
 #include "video/io/atomic_file.h"
+#include "video/io/output_guard.h"
 
 namespace bidacl::cli {
 namespace {
@@ -31,24 +32,25 @@ std::string datasetList() {
 
 std::vector<Option> options() {
   std::vector<Option> o = {
-      {"dataset", true, "", "the dataset: " + datasetList()},
-      {"root", true, "", "its folder (layouts: README.md, Evaluation)"},
-      {"method", true, "", "a method to run and score (repeat for a side-by-side table): " + methodList()},
-      {"predictions", true, "", "score saved disparities instead: DIR/<sequence>/ one PFM or 16-bit PNG per frame (repeatable)"},
-      {"metric-flow", true, "", "flow of the metrics: raft (the paper's, for OPW/RTC and TCM; needs --metric-flow-weights), gt or dis (OPW/RTC; TCM then uses DIS) (default: gt where the dataset has ground-truth flow, else dis)"},
-      {"metric-flow-weights", true, "", "RAFT checkpoint of --metric-flow raft (the release uses raft-things.pth)"},
-      {"frames-limit", true, "", "score the first N frames of each sequence (default: the paper's, 0 = all)"},
+      {"dataset", true, "", "the dataset: " + datasetList(), nonEmpty()},
+      {"root", true, "", "its folder (layouts: README.md, Evaluation)", nonEmpty()},
+      {"method", true, "", "a method to run and score (repeat for a side-by-side table): " + methodList(), nonEmpty(), {}, {}, true},
+      {"predictions", true, "", "score saved disparities instead: DIR/<sequence>/ one PFM or 16-bit PNG per frame (repeatable)", nonEmpty(), {}, {}, true},
+      {"metric-flow", true, "", "flow of the metrics: raft (the paper's, for OPW/RTC and TCM; needs --metric-flow-weights), gt or dis (OPW/RTC; TCM then uses DIS) (default: gt where the dataset has ground-truth flow, else dis)", nonEmpty()},
+      {"metric-flow-weights", true, "", "RAFT checkpoint of --metric-flow raft (the release uses raft-things.pth)", nonEmpty()},
+      {"frames-limit", true, "", "score the first N frames of each sequence (default: the paper's, 0 = all)", integer(0, 1e9)},
       {"shard", true, "0/1", "take sequences k, k+N, k+2N, … only (cluster job arrays; combine with --merge)"},
       {"merge", false, "", "combine the JSON reports named after the options (shards) into one table"},
-      {"json", true, "", "write the full report (every sequence, exact values) as JSON"},
-      {"csv", true, "", "write every sequence's metrics as CSV"},
+      {"json", true, "", "write the full report (every sequence, exact values) as JSON", nonEmpty()},
+      {"csv", true, "", "write every sequence's metrics as CSV", nonEmpty()},
       {"per-sequence", false, "", "also print each method's per-sequence table"},
-      {"save-predictions", true, "", "write each method's disparities to DIR/<method>/<sequence>/000000.pfm …"},
-      {"pass", true, "clean", "Sintel: clean or final"},
-      {"split", true, "test", "Dynamic Replica, Infinigen SV: split folder; KITTI: test, val, train or all"},
+      {"save-predictions", true, "", "write each method's disparities to DIR/<method>/<sequence>/000000.pfm …", nonEmpty()},
+      {"pass", true, "clean", "Sintel: clean or final", nonEmpty()},
+      {"split", true, "test", "Dynamic Replica, Infinigen SV: split folder; KITTI: test, val, train or all", nonEmpty()},
       {"exclude-outofframe", false, "", "Sintel: also drop out-of-frame pixels (the release keeps them)"},
-      {"device", true, "", "OpenCL device: 'P:D' or part of its name"},
+      {"device", true, "", "OpenCL device: 'P:D' or part of its name", nonEmpty()},
       {"quiet", false, "", "no progress on stderr"},
+      {"overwrite", false, "", "replace existing saved predictions of the same method and sequence"},
   };
   for (Option& n : networkOptions()) o.push_back(std::move(n));
   return o;
@@ -58,6 +60,19 @@ void writeText(const std::string& path, const std::string& text) {
   io::AtomicFile f(path);
   f.stream() << text;
   f.commit();
+}
+
+// Before any work: the report files and the predictions directory can be written and
+// are none of the inputs (the dataset, saved predictions, shard reports, checkpoints).
+void checkOutputs(const Args& args) {
+  std::vector<std::string> inputs = args.positional();
+  for (const char* in : {"root", "weights", "stabilizer-weights", "metric-flow-weights"})
+    if (args.has(in)) inputs.push_back(args.get(in));
+  for (const auto& p : args.getAll("predictions")) inputs.push_back(p);
+  for (const char* file : {"json", "csv"})
+    if (args.has(file)) io::checkOutputFile(std::string("--") + file, args.get(file), inputs);
+  if (args.has("save-predictions"))
+    io::checkOutputDir("--save-predictions", args.get("save-predictions"), inputs, args.flag("overwrite"));
 }
 
 void output(const Args& args, const eval::EvalReport& report) {
@@ -84,15 +99,13 @@ int merge(const Args& args) {
 
 int run(const std::vector<std::string>& argv) {
   Args args("eval", options(), argv, true);
+  checkOutputs(args);
   if (args.flag("merge")) return merge(args);
   if (!args.positional().empty()) throw std::invalid_argument("eval: unexpected argument '" + args.positional()[0] + "'");
   if (!args.has("dataset") || !args.has("root")) throw std::invalid_argument("give --dataset NAME and --root DIR");
 
   datasets::DatasetOptions dataOptions;
-  if (args.has("frames-limit")) {
-    dataOptions.framesLimit = args.getInt("frames-limit");
-    if (dataOptions.framesLimit < 0) throw std::invalid_argument("--frames-limit must be ≥ 0");
-  }
+  if (args.has("frames-limit")) dataOptions.framesLimit = args.getInt("frames-limit");
   dataOptions.pass = args.get("pass");
   dataOptions.split = args.get("split");
   dataOptions.excludeOutOfFrame = args.flag("exclude-outofframe");
@@ -104,6 +117,7 @@ int run(const std::vector<std::string>& argv) {
   o.flow = eval::parseMetricFlow(args.get("metric-flow"), *dataset);
   o.shard = eval::Shard::parse(args.get("shard"));
   o.savePredictions = args.get("save-predictions");
+  o.overwritePredictions = args.flag("overwrite");
 
   std::optional<ocl::Runtime> runtime;
   const std::string device = args.get("device");

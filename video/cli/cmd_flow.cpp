@@ -21,13 +21,15 @@ namespace {
 
 std::vector<Option> options() {
   std::vector<Option> o = {
-      {"method", true, "searaft", "searaft (SEA-RAFT-S, eval-mode batch norm) or raft (RAFT large)"},
-      {"weights", true, "", "checkpoint of the flow network (.pth or .safetensors)"},
-      {"iters", true, "", "refinement iterations (default: 4 for searaft, 20 for raft)"},
-      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems"},
+      {"method", true, "searaft", "searaft (SEA-RAFT-S, eval-mode batch norm) or raft (RAFT large)", nonEmpty()},
+      {"weights", true, "", "checkpoint of the flow network (.pth or .safetensors)", nonEmpty(), {}, {"deterministic-weights"}},
+      {"iters", true, "", "refinement iterations (default: 4 for searaft, 20 for raft)", integer(1, 1000)},
+      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems", {}, {},
+       {"deterministic-weights"}},
       {"deterministic-weights", false, "", "use the deterministic test weights instead of a checkpoint"},
-      {"left", true, "", "directory of frames (png/jpg…, natural order)"},
-      {"out", true, "", "output directory (appears only when the run completes)"},
+      {"left", true, "", "directory of frames (png/jpg…, natural order)", nonEmpty()},
+      {"out", true, "", "output directory (appears only when the run completes)", nonEmpty()},
+      overwriteOption(),
   };
   for (const auto& r : runtimeOptions()) o.push_back(r);
   return o;
@@ -56,8 +58,10 @@ int run(const std::vector<std::string>& argv) {
   for (const char* required : {"left", "out"})
     if (!args.has(required)) throw std::invalid_argument(std::string("--") + required + " is required");
   const std::string method = args.get("method");
+  if (method != "searaft" && method != "raft")
+    throw std::invalid_argument("--method '" + method + "' is not a flow method (searaft, raft)");
+  checkOutputPaths(args, inputPaths(args));
   const int iters = args.has("iters") ? args.getInt("iters") : method == "raft" ? 20 : 4;
-  if (iters < 1) throw std::invalid_argument("--iters must be at least 1, got " + args.get("iters"));
   const auto frames = io::listFrames(args.get("left"));
   const int T = static_cast<int>(frames.size());
   if (T < 2) throw std::runtime_error(args.get("left") + " holds " + std::to_string(T) + " frame; optical flow needs at least 2");
@@ -84,7 +88,7 @@ int run(const std::vector<std::string>& argv) {
                                std::to_string(W) + "x" + std::to_string(H));
     return frame;
   };
-  io::OutputDir out(args.get("out"));
+  io::OutputDir out(args.get("out"), args.flag("overwrite"));
   std::filesystem::create_directory(out.path("forward"));
   std::filesystem::create_directory(out.path("backward"));
   Progress progress(method, T - 1, args.flag("quiet"));

@@ -7,6 +7,7 @@
 #include "net/model_registry.h"
 #include "video/cli/args.h"
 #include "video/cli/commands.h"
+#include "video/io/output_guard.h"
 
 namespace bidacl::cli {
 namespace {
@@ -15,9 +16,9 @@ using namespace checkpoint;
 
 const std::vector<Option> kOptions = {
     {"list", false, "", "list every tensor: key, dtype, shape"},
-    {"network", true, "", "compare with this network instead of the best-matching one"},
-    {"convert", true, "", "write the (normalised) state dict to this safetensors file"},
-    {"device", true, "", "OpenCL device the networks are declared on (default: BIDACL_DEVICE, first GPU, first device)"},
+    {"network", true, "", "compare with this network instead of the best-matching one", nonEmpty()},
+    {"convert", true, "", "write the (normalised) state dict to this safetensors file", nonEmpty()},
+    {"device", true, "", "OpenCL device the networks are declared on (default: BIDACL_DEVICE, first GPU, first device)", nonEmpty()},
 };
 
 // A match below this fraction of keys is not a claim about which network the file is.
@@ -86,6 +87,7 @@ int run(const std::vector<std::string>& argv) {
   std::vector<std::string> optionArgs;
   const std::string file = splitFile(argv, optionArgs);
   Args args("inspect", kOptions, optionArgs);
+  if (args.has("convert")) io::checkOutputFile("--convert", args.get("convert"), {file});
   const net::NetworkDescription* wanted = wantedNetwork(args.get("network"));
   const StateDict sd = loadStateDict(file);
   const StateDictSummary s = summarize(sd);

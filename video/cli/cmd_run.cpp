@@ -20,9 +20,9 @@ std::string methodList() {
 
 std::vector<Option> options() {
   std::vector<Option> o = {
-      {"method", true, "sgbm+filter", "one of: " + methodList() + " (listed below)"},
-      {"chunk", true, "20", "frames per chunk of the filter (device memory is bounded by chunk + look-ahead)"},
-      {"lookahead", true, "10", "frames past a chunk where its backward pass starts"},
+      {"method", true, "sgbm+filter", "one of: " + methodList() + " (listed below)", nonEmpty()},
+      {"chunk", true, "20", "frames per chunk of the filter (device memory is bounded by chunk + look-ahead)", integer(1, 100000)},
+      {"lookahead", true, "10", "frames past a chunk where its backward pass starts", integer(0, 100000)},
       {"causal", false, "", "live mode: emit each frame once --lookahead later frames are in"},
   };
   for (const auto& group : {networkOptions(), inputOptions(), outputOptions(), runtimeOptions()})
@@ -86,19 +86,49 @@ int runNetworkMethod(const Args& args, const pipeline::NetworkMethod& method, oc
   return 0;
 }
 
+// The options that do nothing for, or do not fit, the chosen method; checked before any
+// input is read.
+void checkMethodOptions(const Args& args, const std::string& method, const pipeline::NetworkMethod* network) {
+  for (const char* filterOnly : {"chunk", "lookahead", "causal"})
+    if (args.has(filterOnly) && method != "sgbm+filter")
+      throw std::invalid_argument(std::string("--") + filterOnly + " is for sgbm+filter" +
+                                  (network ? std::string("; ") + method + " takes --window" : std::string()));
+  if (!network) {
+    for (const auto& o : networkOptions())
+      if (args.has(o.name)) throw std::invalid_argument(method + " is weight-free: --" + o.name + " is for the network methods");
+    return;
+  }
+  if (args.has("confidence")) throw std::invalid_argument("--confidence is available for sgbm and sgbm+filter only");
+  if (args.has("iters") && network->defaultIters == 0)
+    throw std::invalid_argument(std::string("--iters does nothing for ") + method + " (it has no refinement iterations)");
+  if (args.has("iters") && args.getInt("iters") < network->minimumIters)
+    throw std::invalid_argument("--iters " + args.get("iters") + ": " + method + " needs at least " +
+                                std::to_string(network->minimumIters) + " iterations");
+  if (args.has("stabilizer-weights") && std::string(method).find("+stabilizer") == std::string::npos)
+    throw std::invalid_argument("--stabilizer-weights is for the +stabilizer methods, not " + method);
+}
+
 int run(const std::vector<std::string>& argv) {
   Args args("run", options(), argv);
   const std::string method = args.get("method");
   const auto* network = pipeline::findNetworkMethod(method);
   if (method != "sgbm" && method != "sgbm+filter" && !network)
     throw std::invalid_argument("--method '" + method + "' is not available (" + methodList() + ")");
+  checkMethodOptions(args, method, network);
+  checkOutputPaths(args, inputPaths(args));
   InputSize original;
   auto source = openInput(args, original);
   auto settings = outputSettings(args);
   ocl::Runtime rt(args.get("device"));
   if (args.has("max-memory")) rt.pool().setLimit(static_cast<size_t>(args.getDouble("max-memory") * 1e6));
-  if (network) return runNetworkMethod(args, *network, rt, *source, original, settings);
-  return runClassic(args, method, rt, *source, original, settings);
+  try {
+    if (network) return runNetworkMethod(args, *network, rt, *source, original, settings);
+    return runClassic(args, method, rt, *source, original, settings);
+  } catch (const std::exception& e) {
+    if (!args.has("max-memory") || !pipeline::isOutOfMemory(e)) throw;
+    throw std::runtime_error("the run does not fit the --max-memory budget of " + args.get("max-memory") +
+                             " MB; the device reported: " + e.what());
+  }
 }
 
 // The methods with their summaries and defaults, for --help.

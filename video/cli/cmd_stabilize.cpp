@@ -16,14 +16,17 @@ namespace {
 
 std::vector<Option> options() {
   std::vector<Option> o = {
-      {"left", true, "", "directory of left frames (png/jpg…, natural order)"},
+      {"left", true, "", "directory of left frames (png/jpg…, natural order)", nonEmpty()},
       {"disparity", true, "", "directory of per-frame POSITIVE disparities, one per left frame in the same order: "
-                              "PFM (float pixels) or 16-bit KITTI PNG (disparity·256, 0 = invalid; holes are filled)"},
-      {"weights", true, "", "BiDAStabilizer checkpoint (.pth or .safetensors)"},
-      {"window", true, "50", "frames per window (the release's forward_batch kernel_size)"},
-      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems"},
+                              "PFM (float pixels; ±inf = invalid) or 16-bit KITTI PNG (disparity·256, 0 = invalid); "
+                              "invalid pixels are filled", nonEmpty()},
+      {"weights", true, "", "BiDAStabilizer checkpoint (.pth or .safetensors)", nonEmpty(), {}, {"deterministic-weights"}},
+      {"window", true, "50", "frames per window (the release's forward_batch kernel_size)", integer(3, 100000)},
+      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems", {}, {},
+       {"deterministic-weights"}},
       {"deterministic-weights", false, "", "use the deterministic test weights instead of a checkpoint"},
-      {"out", true, "", "output directory (appears only when the run completes): <disparity stem>.pfm, positive"},
+      {"out", true, "", "output directory (appears only when the run completes): <disparity stem>.pfm, positive", nonEmpty()},
+      overwriteOption(),
   };
   for (const auto& r : runtimeOptions()) o.push_back(r);
   return o;
@@ -33,6 +36,7 @@ int run(const std::vector<std::string>& argv) {
   Args args("stabilize", options(), argv);
   for (const char* required : {"left", "disparity", "out"})
     if (!args.has(required)) throw std::invalid_argument(std::string("--") + required + " is required");
+  checkOutputPaths(args, inputPaths(args));
   const auto left = io::listFrames(args.get("left"));
   const input::DisparityFrames disparities(args.get("disparity"));
   const int T = static_cast<int>(left.size());
@@ -42,7 +46,6 @@ int run(const std::vector<std::string>& argv) {
   const auto first = io::readRgb(left[0]);
   const int H = static_cast<int>(first.shape[1]), W = static_cast<int>(first.shape[2]);
   const int window = args.getInt("window");
-  if (window < 3) throw std::invalid_argument("--window must hold at least 3 frames, got " + args.get("window"));
   ocl::Runtime rt(args.get("device"));
   if (args.has("max-memory")) rt.pool().setLimit(static_cast<size_t>(args.getDouble("max-memory") * 1e6));
   const auto stabilizer = pipeline::loadNetwork<net::BiDAStabilizer>(
@@ -61,6 +64,7 @@ int run(const std::vector<std::string>& argv) {
   };
   output::OutputOptions outputs;
   outputs.dir = args.get("out");
+  outputs.overwrite = args.flag("overwrite");
   retryWithSmallerWindows("stabilize", rt, window, T, 3, [&](int w) {
     output::OutputSet out(outputs, T, H, W);
     Progress progress("stabilize", T, args.flag("quiet"));

@@ -2,32 +2,34 @@
 
 #include "video/cli/args.h"
 #include "video/cli/commands.h"
+#include "video/io/output_guard.h"
 #include "video/synth/dataset_writer.h"
 
 namespace bidacl::cli {
 namespace {
 
 const std::vector<Option> kOptions = {
-    {"out", true, "", "output directory (required); sequences go to OUT/seq0000, OUT/seq0001, ..."},
-    {"sequences", true, "1", "number of sequences"},
-    {"frames", true, "10", "frames per sequence (at least 2)"},
-    {"size", true, "256x512", "image size HxW in pixels"},
-    {"seed", true, "1", "random seed (integer): same seed, same bytes"},
-    {"baseline", true, "0.12", "stereo baseline, metres"},
-    {"focal", true, "0", "focal length fx = fy, pixels (0: 0.8 x width)"},
-    {"speed", true, "0.03", "rig speed, metres per frame"},
-    {"rotation", true, "0.2", "rig yaw rate, degrees per frame"},
-    {"shake", true, "1", "scale of the hand-held camera wobble (0: steady)"},
-    {"objects", true, "8", "moving spheres, boxes and textured panels per scene"},
-    {"object-speed", true, "0.02", "fastest object speed, metres per frame"},
-    {"object-spin", true, "1.5", "fastest object rotation, degrees per frame"},
-    {"low-texture", true, "0.2", "probability that an object is nearly uniform (0..1)"},
-    {"noise", true, "2", "sensor noise sigma, 0..255 units, per frame and camera (0: off)"},
-    {"exposure", true, "0.03", "relative exposure drift of each camera over time (0: off)"},
-    {"specular", true, "0.4", "strength of view-dependent highlights (0: off)"},
+    {"out", true, "", "output directory (required); sequences go to OUT/seq0000, OUT/seq0001, ...", nonEmpty()},
+    {"overwrite", false, "", "replace an existing non-empty --out as a whole"},
+    {"sequences", true, "1", "number of sequences", integer(1, 10000)},
+    {"frames", true, "10", "frames per sequence (at least 2)", integer(2, 100000)},
+    {"size", true, "256x512", "image size HxW in pixels", nonEmpty()},
+    {"seed", true, "1", "random seed (integer): same seed, same bytes", integer(-2147483648.0, 2147483647.0)},
+    {"baseline", true, "0.12", "stereo baseline, metres", positive(1e6)},
+    {"focal", true, "0", "focal length fx = fy, pixels (0: 0.8 x width)", number(0, 1e6)},
+    {"speed", true, "0.03", "rig speed, metres per frame", number(0, 5)},
+    {"rotation", true, "0.2", "rig yaw rate, degrees per frame", number(-20, 20)},
+    {"shake", true, "1", "scale of the hand-held camera wobble (0: steady)", number(0, 20)},
+    {"objects", true, "8", "moving spheres, boxes and textured panels per scene", integer(0, 1000)},
+    {"object-speed", true, "0.02", "fastest object speed, metres per frame", number(0, 5)},
+    {"object-spin", true, "1.5", "fastest object rotation, degrees per frame", number(-45, 45)},
+    {"low-texture", true, "0.2", "probability that an object is nearly uniform (0..1)", number(0, 1)},
+    {"noise", true, "2", "sensor noise sigma, 0..255 units, per frame and camera (0: off)", number(0, 100)},
+    {"exposure", true, "0.03", "relative exposure drift of each camera over time (0: off)", number(0, 0.5)},
+    {"specular", true, "0.4", "strength of view-dependent highlights (0: off)", number(0, 10)},
     {"flat-shading", false, "", "no Lambertian shading: surfaces show their texture only"},
     {"clean", false, "", "no photometric effects at all (noise, exposure, highlights, shading)"},
-    {"threads", true, "0", "render threads (0: one per core)"},
+    {"threads", true, "0", "render threads (0: one per core)", integer(0, 1024)},
 };
 
 int run(const std::vector<std::string>& argv) {
@@ -35,6 +37,8 @@ int run(const std::vector<std::string>& argv) {
   synth::DatasetOptions o;
   o.out = args.get("out");
   if (o.out.empty()) throw std::invalid_argument("synth: --out DIR is required (see 'bidacl synth --help')");
+  o.overwrite = args.flag("overwrite");
+  io::checkOutputDir("--out", o.out, {}, o.overwrite);
   o.sequences = args.getInt("sequences");
   o.seed = static_cast<uint64_t>(static_cast<int64_t>(args.getInt("seed")));
   o.threads = args.getInt("threads");

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "video/cli/commands.h"
+#include "video/io/interrupt.h"
 
 namespace bidacl::cli {
 
@@ -30,6 +31,7 @@ void usage(std::ostream& os) {
 
 int main(int argc, char** argv) {
   using namespace bidacl::cli;
+  bidacl::io::handleInterrupts();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     usage(args.empty() ? std::cerr : std::cout);

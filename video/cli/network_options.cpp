@@ -9,11 +9,14 @@ namespace bidacl::cli {
 
 std::vector<Option> networkOptions() {
   return {
-      {"weights", true, "", "checkpoint of the method's network (.pth or .safetensors): RAFT-Stereo, IGEV-Stereo, BiDAStereo, SEA-RAFT or RAFT"},
-      {"stabilizer-weights", true, "", "BiDAStabilizer checkpoint of the +stabilizer methods"},
-      {"iters", true, "", "refinement iterations (default: 32 for raftstereo and igevstereo, 20 for bidastereo and raft, 4 for searaft)"},
-      {"window", true, "", "frames per window (default: 50 for the stabilizer, 20 for bidastereo, where 0 = the whole sequence)"},
-      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems"},
+      {"weights", true, "", "checkpoint of the method's network (.pth or .safetensors): RAFT-Stereo, IGEV-Stereo, BiDAStereo, SEA-RAFT or RAFT",
+       nonEmpty(), {}, {"deterministic-weights"}},
+      {"stabilizer-weights", true, "", "BiDAStabilizer checkpoint of the +stabilizer methods", nonEmpty(), {}, {"deterministic-weights"}},
+      {"iters", true, "", "refinement iterations (default: 32 for raftstereo and igevstereo, 20 for bidastereo and raft, 4 for searaft)",
+       integer(1, 1000)},
+      {"window", true, "", "frames per window (default: 50 for the stabilizer, 20 for bidastereo, where 0 = the whole sequence)",
+       integer(0, 100000)},
+      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems", {}, {}, {"deterministic-weights"}},
       {"deterministic-weights", false, "", "use the deterministic test weights (../shared/golden/WEIGHTS.md) instead of checkpoints"},
   };
 }
@@ -44,9 +47,9 @@ void retryWithSmallerWindows(const std::string& command, ocl::Runtime& rt, int w
       if (!pipeline::isOutOfMemory(e)) throw;
       const int smaller = pipeline::smallerWindow(window, frames, minimum);
       if (smaller == 0)
-        throw std::runtime_error(std::string(e.what()) + " (with a window of " +
+        throw std::runtime_error("out of device memory with a window of " +
                                  std::to_string(window == 0 ? frames : std::min(window, frames)) +
-                                 " frames; smaller windows do not help)");
+                                 " frames, and smaller windows do not help: " + e.what());
       std::fprintf(stderr, "bidacl %s: the device ran out of memory; retrying with --window %d\n", command.c_str(), smaller);
       window = smaller;
       rt.pool().trim();

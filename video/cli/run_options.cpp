@@ -1,5 +1,6 @@
 #include "video/cli/run_options.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "cl/host_memory.h"
 #include "video/cli/progress.h"
 #include "video/io/atomic_file.h"
+#include "video/io/output_guard.h"
 #include "video/output/camera.h"
 #include "video/synth/dataset_writer.h"
 
@@ -27,62 +29,75 @@ std::vector<std::string> splitList(const std::string& s) {
 }  // namespace
 
 std::vector<Option> inputOptions() {
+  const std::vector<std::string> videos = {"sbs", "left-video", "right-video"};
   return {
-      {"left", true, "", "directory of left frames (png/jpg…, natural order)"},
-      {"right", true, "", "directory of right frames"},
-      {"sbs", true, "", "a side-by-side stereo video (left half | right half), instead of --left/--right"},
-      {"left-video", true, "", "a left video file, with --right-video"},
-      {"right-video", true, "", "a right video file"},
-      {"frames", true, "", "process frames A:B only (B exclusive; either may be empty)"},
-      {"resize", true, "", "process at HxW; outputs are written at the input resolution"},
+      {"left", true, "", "directory of left frames (png/jpg…, natural order)", nonEmpty(), {"right"}, videos},
+      {"right", true, "", "directory of right frames", nonEmpty(), {"left"}, videos},
+      {"sbs", true, "", "a side-by-side stereo video (left half | right half), instead of --left/--right", nonEmpty(), {},
+       {"left-video", "right-video"}},
+      {"left-video", true, "", "a left video file, with --right-video", nonEmpty(), {"right-video"}},
+      {"right-video", true, "", "a right video file", nonEmpty(), {"left-video"}},
+      {"frames", true, "", "process frames A:B only (B exclusive; either may be empty)", nonEmpty()},
+      {"resize", true, "", "process at HxW; outputs are written at the input resolution", nonEmpty()},
   };
 }
 
 std::vector<Option> outputOptions() {
   return {
-      {"out", true, "", "output directory (appears only when the run completes)"},
-      {"format", true, "pfm", "disparity formats, comma-separated: pfm (float), png16 (KITTI ×256), npy (one (T,H,W) stack), none"},
+      {"out", true, "", "output directory (appears only when the run completes; never an input or inside one)", nonEmpty()},
+      overwriteOption(),
+      {"format", true, "pfm", "disparity formats, comma-separated: pfm (float), png16 (KITTI ×256), npy (one (T,H,W) stack), none", nonEmpty()},
       {"depth", false, "", "also write depth/<frame>.pfm in metres (needs the camera)"},
-      {"focal", true, "", "focal length in pixels at the input resolution"},
-      {"baseline", true, "", "stereo baseline in metres"},
-      {"calibration", true, "", "OpenCV calibration YAML/XML (P1/P2 or Q) giving focal length and baseline"},
-      {"calibration-units", true, "", "translation units of the calibration: m or mm (default: guessed)"},
+      {"focal", true, "", "focal length in pixels at the input resolution", positive(), {"baseline"}, {"calibration"}},
+      {"baseline", true, "", "stereo baseline in metres", positive(), {"focal"}, {"calibration"}},
+      {"calibration", true, "", "OpenCV calibration YAML/XML (P1/P2 or Q) giving focal length and baseline", nonEmpty()},
+      {"calibration-units", true, "", "translation units of the calibration: m or mm (default: guessed)", nonEmpty(), {"calibration"}},
       {"preview", false, "", "write preview.mp4 with one colour scale for the whole video"},
-      {"preview-fps", true, "10", "frame rate of the preview"},
-      {"range", true, "", "fixed colour range LO:HI of the preview and slices (default: 1st–99th percentile)"},
-      {"slice-rows", true, "", "rows whose x–t slice (the row over time) is written as slice_row<r>.png"},
+      {"preview-fps", true, "10", "frame rate of the preview", positive(1000), {"preview"}},
+      {"range", true, "", "fixed colour range LO:HI of the preview and slices (default: 1st–99th percentile)", nonEmpty()},
+      {"slice-rows", true, "", "rows whose x–t slice (the row over time) is written as slice_row<r>.png", nonEmpty()},
       {"confidence", false, "", "write confidence/<frame>.png, the per-pixel confidence (forward–backward flow and left–right checks)"},
       {"ply", false, "", "write cloud/<frame>.ply point clouds (needs the camera)"},
-      {"ply-edge", true, "0.05", "drop points whose disparity jumps by more than this fraction to a neighbour"},
+      {"ply-edge", true, "0.05", "drop points whose disparity jumps by more than this fraction to a neighbour", positive(1e6), {"ply"}},
   };
 }
 
 std::vector<Option> runtimeOptions() {
   return {
-      {"device", true, "", "OpenCL device: 'P:D' or part of its name (default: BIDACL_DEVICE, first GPU, first device)"},
-      {"max-memory", true, "", "device memory budget in MB for live tensors (a run that needs more retries with smaller chunks or windows)"},
-      {"trace", true, "", "write a Chrome trace (chrome://tracing, Perfetto) of every node to this file"},
-      {"summary", true, "", "write the JSON summary to this file instead of stdout"},
+      {"device", true, "", "OpenCL device: 'P:D' or part of its name (default: BIDACL_DEVICE, first GPU, first device)", nonEmpty()},
+      {"max-memory", true, "", "device memory budget in MB for live tensors (a run that needs more retries with smaller chunks or windows)", positive(1e9)},
+      {"trace", true, "", "write a Chrome trace (chrome://tracing, Perfetto) of every node to this file", nonEmpty()},
+      {"summary", true, "", "write the JSON summary to this file instead of stdout", nonEmpty()},
       {"quiet", false, "", "no progress on stderr"},
   };
 }
 
+Option overwriteOption() {
+  return {"overwrite", false, "", "replace an existing non-empty --out as a whole (its files are never merged)"};
+}
+
+std::vector<std::string> inputPaths(const Args& args) {
+  std::vector<std::string> paths;
+  for (const char* name : {"left", "right", "sbs", "left-video", "right-video", "calibration", "disparity", "weights",
+                           "stabilizer-weights"})
+    if (args.declares(name) && args.has(name)) paths.push_back(args.get(name));
+  return paths;
+}
+
+void checkOutputPaths(const Args& args, const std::vector<std::string>& inputs) {
+  if (!args.has("out")) throw std::invalid_argument("--out DIR is required");
+  io::checkOutputDir("--out", args.get("out"), inputs, args.flag("overwrite"));
+  for (const char* file : {"summary", "trace"})
+    if (args.has(file)) io::checkOutputFile(std::string("--") + file, args.get(file), inputs);
+}
+
 std::unique_ptr<input::StereoSource> openInput(const Args& args, InputSize& original) {
   std::unique_ptr<input::StereoSource> source;
-  const bool dirs = args.has("left") || args.has("right"), sbs = args.has("sbs"),
-             videos = args.has("left-video") || args.has("right-video");
-  if (dirs + sbs + videos != 1)
-    throw std::invalid_argument("give the input as --left DIR --right DIR, or --sbs VIDEO, or --left-video/--right-video");
-  if (dirs) {
-    if (!args.has("left") || !args.has("right")) throw std::invalid_argument("--left and --right go together");
-    source = input::openDirectories(args.get("left"), args.get("right"));
-  } else if (sbs) {
-    source = input::openSideBySide(args.get("sbs"));
-  } else {
-    if (!args.has("left-video") || !args.has("right-video"))
-      throw std::invalid_argument("--left-video and --right-video go together");
-    source = input::openVideoPair(args.get("left-video"), args.get("right-video"));
-  }
+  // Which of the three goes with which, and that they exclude each other, the parser checks.
+  if (args.has("left")) source = input::openDirectories(args.get("left"), args.get("right"));
+  else if (args.has("sbs")) source = input::openSideBySide(args.get("sbs"));
+  else if (args.has("left-video")) source = input::openVideoPair(args.get("left-video"), args.get("right-video"));
+  else throw std::invalid_argument("give the input as --left DIR --right DIR, or --sbs VIDEO, or --left-video/--right-video");
   original = {source->height(), source->width()};
   input::FrameRange range;
   if (args.has("frames")) range = input::FrameRange::parse(args.get("frames"));
@@ -95,8 +110,11 @@ output::OutputOptions outputSettings(const Args& args) {
   output::OutputOptions o;
   if (!args.has("out")) throw std::invalid_argument("--out DIR is required");
   o.dir = args.get("out");
+  o.overwrite = args.flag("overwrite");
   o.pfm = false;
-  for (const auto& f : splitList(args.get("format"))) {
+  const auto formats = splitList(args.get("format"));
+  if (formats.empty()) throw std::invalid_argument("--format '" + args.get("format") + "' names no format (pfm, png16, npy, none)");
+  for (const auto& f : formats) {
     if (f == "pfm") o.pfm = true;
     else if (f == "png16") o.png16 = true;
     else if (f == "npy") o.npy = true;
@@ -111,20 +129,33 @@ output::OutputOptions outputSettings(const Args& args) {
   o.plyEdgeThreshold = args.getDouble("ply-edge");
   o.preview = args.flag("preview");
   o.previewFps = args.getDouble("preview-fps");
+  const bool camera = args.has("focal") || args.has("calibration");
+  if (camera && !o.depth && !o.ply)
+    throw std::invalid_argument(std::string(args.has("focal") ? "--focal and --baseline" : "--calibration") +
+                                " give the camera of --depth and --ply; without one of them they do nothing");
+  if ((o.depth || o.ply) && !o.camera.valid())
+    throw std::invalid_argument(std::string(o.depth ? "--depth" : "--ply") +
+                                " needs the camera: --focal and --baseline, or --calibration");
+  if (args.has("range") && !o.preview && !args.has("slice-rows"))
+    throw std::invalid_argument("--range sets the colours of --preview and --slice-rows; give one of them");
   if (args.has("range")) {
     double lo = 0, hi = 0;
     char colon = 0;
-    if (std::sscanf(args.get("range").c_str(), "%lf%c%lf", &lo, &colon, &hi) != 3 || colon != ':' || !(lo < hi))
-      throw std::invalid_argument("--range expects LO:HI with LO < HI, got '" + args.get("range") + "'");
+    if (std::sscanf(args.get("range").c_str(), "%lf%c%lf", &lo, &colon, &hi) != 3 || colon != ':' || !(lo < hi) ||
+        !std::isfinite(lo) || !std::isfinite(hi))
+      throw std::invalid_argument("--range expects LO:HI, finite numbers with LO < HI, got '" + args.get("range") + "'");
     o.rangeLow = lo;
     o.rangeHigh = hi;
   }
   for (const auto& r : splitList(args.get("slice-rows"))) {
+    size_t used = 0;
+    int row = -1;
     try {
-      o.sliceRows.push_back(std::stoi(r));
+      row = std::stoi(r, &used);
     } catch (const std::exception&) {
-      throw std::invalid_argument("--slice-rows expects row numbers, got '" + r + "'");
     }
+    if (row < 0 || used != r.size()) throw std::invalid_argument("--slice-rows expects row numbers (0 or more), got '" + r + "'");
+    o.sliceRows.push_back(row);
   }
   return o;
 }

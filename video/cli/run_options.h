@@ -15,6 +15,16 @@ namespace bidacl::cli {
 std::vector<Option> inputOptions();
 std::vector<Option> outputOptions();
 std::vector<Option> runtimeOptions();
+// --overwrite: replace an existing non-empty --out (io::OutputDir).
+Option overwriteOption();
+
+// The input files and directories the options name (frames, videos, disparities,
+// calibration, checkpoints): outputs may be none of them nor lie inside one.
+std::vector<std::string> inputPaths(const Args& args);
+// Before any work: --out is given and may be written (io::checkOutputDir, with
+// --overwrite), and --summary and --trace, where given, are files that can be written
+// and are not inputs.
+void checkOutputPaths(const Args& args, const std::vector<std::string>& inputs);
 
 // The size of the input before --resize (outputs are written at this size).
 struct InputSize {

@@ -5,22 +5,16 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <vector>
+
+#include "video/io/image.h"
 
 namespace bidacl::datasets {
 namespace {
 
-cv::Mat readUnchanged(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": no such file");
-  cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (m.empty()) throw std::runtime_error(path + ": not a readable image");
-  return m;
-}
-
 cv::Mat readGrey16(const std::string& path, const char* what) {
-  cv::Mat m = readUnchanged(path);
+  cv::Mat m = io::readImage(path);
   if (m.depth() != CV_16U || m.channels() != 1)
     throw std::runtime_error(path + ": " + what + " must be a 16-bit single-channel PNG");
   return m;
@@ -29,7 +23,7 @@ cv::Mat readGrey16(const std::string& path, const char* what) {
 }  // namespace
 
 ref::HostTensor readSintelDisparity(const std::string& path) {
-  const cv::Mat m = readUnchanged(path);
+  const cv::Mat m = io::readImage(path);
   if (m.depth() != CV_8U || (m.channels() != 3 && m.channels() != 4))
     throw std::runtime_error(path + ": a Sintel disparity must be an 8-bit RGB PNG (d = 4R + G/64 + B/16384)");
   const int c = m.channels();
@@ -46,7 +40,7 @@ ref::HostTensor readSintelDisparity(const std::string& path) {
 }
 
 ref::HostTensor readMaskPng(const std::string& path) {
-  const cv::Mat m = readUnchanged(path);
+  const cv::Mat m = io::readImage(path);
   if (m.depth() != CV_8U) throw std::runtime_error(path + ": a mask must be an 8-bit PNG");
   const int c = m.channels();
   ref::HostTensor out({1, m.rows, m.cols});

@@ -12,79 +12,26 @@
 // the baseline T_right[0] − T_left[0] (OpenCV tvec = PyTorch3D T with x, y negated).
 // Disparity = f·B / depth, valid = |d| < 512 and d ≠ 0 (decode.h, Dense).
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
-#include <map>
 #include <stdexcept>
 
-#include "net/checkpoint/json.h"
 #include "video/datasets/decode.h"
+#include "video/datasets/dynamic_replica_annotations.h"
 #include "video/datasets/loaders.h"
 #include "video/io/gzip.h"
 
 namespace bidacl::datasets::loaders {
 namespace fs = std::filesystem;
-using checkpoint::JsonValue;
 
 namespace {
 
-struct FrameAnnotation {
-  int number = 0;
-  std::string image, depth, flow, flowMask;
-  int height = 0, width = 0;
-  const JsonValue* viewpoint = nullptr;
-};
-
-class Annotations {
- public:
-  explicit Annotations(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw std::runtime_error(file_ + ": " + where + ": " + what);
-  }
-  const JsonValue& member(const JsonValue& v, const char* name, const std::string& where) const {
-    const JsonValue* m = v.kind == JsonValue::Kind::Object ? v.member(name) : nullptr;
-    if (!m) fail(where, std::string("missing \"") + name + "\"");
-    return *m;
-  }
-  std::string string(const JsonValue& v, const char* name, const std::string& where) const {
-    const JsonValue& m = member(v, name, where);
-    if (m.kind != JsonValue::Kind::String) fail(where, std::string("\"") + name + "\" is not a string");
-    return m.string;
-  }
-  double number(const JsonValue& v, const std::string& where) const {
-    if (v.kind == JsonValue::Kind::Integer) return static_cast<double>(v.integer);
-    if (v.kind == JsonValue::Kind::Real) return v.real;
-    fail(where, "expected a number");
-  }
-  std::vector<double> numbers(const JsonValue& v, const char* name, size_t count, const std::string& where) const {
-    const JsonValue& m = member(v, name, where);
-    if (m.kind != JsonValue::Kind::Array || m.array.size() != count)
-      fail(where, std::string("\"") + name + "\" must be a list of " + std::to_string(count) + " numbers");
-    std::vector<double> out;
-    for (const auto& x : m.array) out.push_back(number(x, where + "." + name));
-    return out;
-  }
-  // An optional path annotation: absent/null, a string, or an object with "path".
-  std::string optionalPath(const JsonValue& v, const char* name, const std::string& where) const {
-    const JsonValue* m = v.member(name);
-    if (!m || m->kind == JsonValue::Kind::Null) return "";
-    if (m->kind == JsonValue::Kind::String) return m->string;
-    return string(*m, "path", where + "." + name);
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
-
 // In float32, as PyTorch computes it.
-float fxPixels(const Annotations& a, const JsonValue& viewpoint, int height, int width, const std::string& where) {
-  const auto focal = static_cast<float>(a.numbers(viewpoint, "focal_length", 2, where)[0]);
-  const JsonValue* format = viewpoint.member("intrinsics_format");
-  const std::string f = format && format->kind == JsonValue::Kind::String ? format->string : "ndc_norm_image_bounds";
-  if (f == "ndc_norm_image_bounds") return focal * (static_cast<float>(width) / 2.f);
-  if (f == "ndc_isotropic") return focal * (static_cast<float>(std::min(width, height)) / 2.f);
-  a.fail(where, "unknown intrinsics_format '" + f + "'");
+float fxPixels(const DynamicReplicaFrame& f, const std::string& file, const std::string& where) {
+  const auto focal = static_cast<float>(f.focal);
+  if (f.intrinsicsFormat == "ndc_norm_image_bounds") return focal * (static_cast<float>(f.width) / 2.f);
+  if (f.intrinsicsFormat == "ndc_isotropic") return focal * (static_cast<float>(std::min(f.width, f.height)) / 2.f);
+  throw std::runtime_error(file + ": " + where + ": unknown intrinsics_format '" + f.intrinsicsFormat + "'");
 }
 
 class DynamicReplicaSequence : public ImageListSequence {
@@ -122,61 +69,26 @@ Sequences dynamicReplica(const std::string& root, const DatasetOptions& options,
   const std::string name = "frame_annotations_" + options.split + ".jgz";
   fs::path split = fs::path(root) / options.split;
   if (!fs::exists(split / name) && fs::exists(fs::path(root) / name)) split = root;
-  const Annotations a((split / name).string());
-  requireFile(a.file(), "Dynamic Replica annotations: ROOT/" + options.split + "/" + name);
-  const std::string text = io::readGzip(a.file());
-  JsonValue doc;
-  try {
-    doc = checkpoint::parseJson(text.data(), text.size());
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(a.file() + ": " + e.what());
-  }
-  if (doc.kind != JsonValue::Kind::Array) a.fail("top level", "expected a list of frame annotations");
-
-  // sequence → view → frames, sequences in order of first appearance (the release's).
-  std::vector<std::string> order;
-  std::map<std::string, std::map<std::string, std::vector<FrameAnnotation>>> frames;
-  for (size_t i = 0; i < doc.array.size(); ++i) {
-    const JsonValue& f = doc.array[i];
-    const std::string where = "annotation " + std::to_string(i);
-    const std::string seq = a.string(f, "sequence_name", where);
-    const std::string view = a.string(f, "camera_name", where);
-    if (view != "left" && view != "right") a.fail(where, "camera_name is '" + view + "', expected left or right");
-    FrameAnnotation fa;
-    fa.number = static_cast<int>(a.number(a.member(f, "frame_number", where), where + ".frame_number"));
-    const JsonValue& image = a.member(f, "image", where);
-    fa.image = (split / a.string(image, "path", where + ".image")).string();
-    const auto size = a.numbers(image, "size", 2, where + ".image");
-    fa.height = static_cast<int>(size[0]);
-    fa.width = static_cast<int>(size[1]);
-    const std::string depth = a.optionalPath(f, "depth", where);
-    if (!depth.empty()) fa.depth = (split / depth).string();
-    const std::string flow = a.optionalPath(f, "flow_forward", where);
-    if (!flow.empty()) fa.flow = (split / flow).string();
-    const std::string mask = a.optionalPath(f, "flow_forward_mask", where);
-    if (!mask.empty()) fa.flowMask = (split / mask).string();
-    fa.viewpoint = &a.member(f, "viewpoint", where);
-    if (!frames.count(seq)) order.push_back(seq);
-    frames[seq][view].push_back(fa);
-  }
-
+  const std::string file = (split / name).string();
+  requireFile(file, "Dynamic Replica annotations: ROOT/" + options.split + "/" + name);
+  auto fail = [&file](const std::string& where, const std::string& what) {
+    throw std::runtime_error(file + ": " + where + ": " + what);
+  };
   Sequences out;
-  for (const auto& seq : order) {
-    auto& left = frames[seq]["left"];
-    auto& right = frames[seq]["right"];
+  for (auto& [seq, left, right, reordered] : parseDynamicReplicaAnnotations(io::readGzip(file), file, split.string())) {
     const std::string where = "sequence " + seq;
+    if (reordered)
+      std::fprintf(stderr, "bidacl: warning: %s: %s lists its frames out of frame_number order; bidacl sorts them "
+                   "(the release keeps the file's order, README \"Dynamic Replica\")\n", file.c_str(), where.c_str());
     if (left.empty() || left.size() != right.size())
-      a.fail(where, std::to_string(left.size()) + " left and " + std::to_string(right.size()) + " right frames");
-    auto byNumber = [](const FrameAnnotation& x, const FrameAnnotation& y) { return x.number < y.number; };
-    std::stable_sort(left.begin(), left.end(), byNumber);
-    std::stable_sort(right.begin(), right.end(), byNumber);
+      fail(where, std::to_string(left.size()) + " left and " + std::to_string(right.size()) + " right frames");
     const auto n = static_cast<size_t>(cutFrames(static_cast<int>(left.size()), limit));
     std::vector<std::string> l, r, depth, flow, flowMask;
     bool hasFlow = true;
     for (size_t t = 0; t < n; ++t) {
       if (left[t].number != right[t].number)
-        a.fail(where, "left frame " + std::to_string(left[t].number) + " pairs with right frame " + std::to_string(right[t].number));
-      if (left[t].depth.empty()) a.fail(where, "frame " + std::to_string(left[t].number) + " of the left view has no depth");
+        fail(where, "left frame " + std::to_string(left[t].number) + " pairs with right frame " + std::to_string(right[t].number));
+      if (left[t].depth.empty()) fail(where, "frame " + std::to_string(left[t].number) + " of the left view has no depth");
       requireFile(left[t].image, where);
       requireFile(right[t].image, where);
       requireFile(left[t].depth, where);
@@ -198,13 +110,11 @@ Sequences dynamicReplica(const std::string& root, const DatasetOptions& options,
       flow.clear();
       flowMask.clear();
     }
-    const float fx = fxPixels(a, *left[0].viewpoint, left[0].height, left[0].width, where + " left viewpoint");
-    const auto tLeft = a.numbers(*left[0].viewpoint, "T", 3, where + " left viewpoint");
-    const auto tRight = a.numbers(*right[0].viewpoint, "T", 3, where + " right viewpoint");
-    const float baseline = static_cast<float>(tRight[0]) - static_cast<float>(tLeft[0]);
+    const float fx = fxPixels(left[0], file, where + " left viewpoint");
+    const float baseline = static_cast<float>(right[0].translation[0]) - static_cast<float>(left[0].translation[0]);
     const double focalBaseline = fx * baseline;
     if (!(focalBaseline > 0))
-      a.fail(where, "the cameras give f·B = " + std::to_string(focalBaseline) +
+      fail(where, "the cameras give f·B = " + std::to_string(focalBaseline) +
                         " (expected the right camera at +x of the left one)");
     auto s = std::make_unique<DynamicReplicaSequence>(seq, std::move(l), std::move(r), std::move(depth), std::move(flow),
                                                       std::move(flowMask), focalBaseline);

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
 
+#include "video/io/disparity_file.h"
 #include "video/io/flo.h"
 #include "video/io/frame_list.h"
 #include "video/io/image.h"
@@ -133,9 +133,7 @@ std::vector<std::array<double, 12>> readPoses(const std::string& path, int frame
 }
 
 ref::HostTensor readOcclusion(const std::string& path) {
-  if (!fs::exists(path)) throw std::runtime_error(path + ": no such file");
-  const cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (m.empty()) throw std::runtime_error(path + ": not a readable image");
+  const cv::Mat m = io::readImage(path);
   if (m.depth() != CV_8U || m.channels() != 1) throw std::runtime_error(path + ": an occlusion map must be an 8-bit grey PNG");
   ref::HostTensor out({1, m.rows, m.cols});
   for (int y = 0; y < m.rows; ++y)
@@ -206,6 +204,9 @@ ref::HostTensor SyntheticSequence::read(Stream stream, int t) const {
     case Stream::OcclusionForward:
     case Stream::OcclusionBackward: out = readOcclusion(file); break;
   }
+  // The ground truth is exact and dense: a non-finite value is damage, not a marker.
+  if (stream == Stream::Disparity || stream == Stream::FlowForward || stream == Stream::FlowBackward)
+    io::requireFinite(out, file);
   if (out.dim(0) != s.channels)
     throw std::runtime_error(file + ": has " + std::to_string(out.dim(0)) + " channels, " + s.folder + " frames have " + std::to_string(s.channels));
   if (out.dim(1) != camera_.height || out.dim(2) != camera_.width)

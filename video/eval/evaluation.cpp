@@ -1,5 +1,6 @@
 #include "video/eval/evaluation.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "video/io/disparity_file.h"
 #include "video/io/frame_list.h"
 #include "video/io/image.h"
 #include "video/io/output_dir.h"
@@ -56,13 +58,6 @@ Truth loadTruth(const datasets::Sequence& seq, input::StereoSource& source) {
     place(truth.valid, i, d.valid);
   }
   return truth;
-}
-
-ref::HostTensor readPrediction(const std::string& file) {
-  std::string ext = fs::path(file).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".pfm") return io::readPfm(file);
-  return io::readDisparityPng16(file);
 }
 
 }  // namespace
@@ -124,7 +119,7 @@ ref::HostTensor readPredictions(const std::string& dir, const std::string& seque
                              std::to_string(frames) + " frames");
   ref::HostTensor all({frames, 1, height, width});
   for (int t = 0; t < frames; ++t) {
-    const ref::HostTensor d = readPrediction(files[static_cast<size_t>(t)]);
+    const ref::HostTensor d = io::readDisparityMap(files[static_cast<size_t>(t)], t);
     if (d.shape != ocl::Shape{1, height, width})
       throw std::runtime_error(files[static_cast<size_t>(t)] + ": a prediction of " + ocl::shapeString(d.shape) +
                                ", the sequence's frames are 1x" + std::to_string(height) + "x" + std::to_string(width));
@@ -133,8 +128,8 @@ ref::HostTensor readPredictions(const std::string& dir, const std::string& seque
   return all;
 }
 
-void writePredictions(const std::string& dir, const ref::HostTensor& disparities) {
-  io::OutputDir out(dir);
+void writePredictions(const std::string& dir, const ref::HostTensor& disparities, bool overwrite) {
+  io::OutputDir out(dir, overwrite);
   const int t = static_cast<int>(disparities.shape[0]), h = static_cast<int>(disparities.shape[2]),
             w = static_cast<int>(disparities.shape[3]);
   const size_t plane = static_cast<size_t>(h) * w;
@@ -176,6 +171,12 @@ EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options
                                " frame(s); the temporal metrics need at least 2");
     auto source = seq.stereo();
     const int h = source->height(), w = source->width();
+    constexpr int kDisMinimum = 12;  // OpenCV's DIS needs this much for its coarsest level
+    if (scored && !byRaft && std::min(h, w) < kDisMinimum)
+      throw std::invalid_argument(dataset.name() + " sequence " + seq.name() + " has " + std::to_string(w) + "x" +
+                                  std::to_string(h) + " frames, smaller than the " + std::to_string(kDisMinimum) + "x" +
+                                  std::to_string(kDisMinimum) + " the metrics' DIS flow needs (TCM, and OPW/RTC with "
+                                  "--metric-flow dis): use --metric-flow raft");
     const Truth truth = scored ? loadTruth(seq, *source) : Truth{};
     for (size_t c = 0; c < options.candidates.size(); ++c) {
       const Candidate& candidate = options.candidates[c];
@@ -188,7 +189,8 @@ EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options
         prediction = readPredictions(candidate.predictions, seq.name(), seq.frames(), h, w);
       }
       if (!options.savePredictions.empty())
-        writePredictions((fs::path(options.savePredictions) / candidate.label / seq.name()).string(), prediction);
+        writePredictions((fs::path(options.savePredictions) / candidate.label / seq.name()).string(), prediction,
+                         options.overwritePredictions);
       if (!scored) continue;
       metrics::DisFlowSource dis, disDepth;
       GroundTruthFlowSource exact(seq);

@@ -71,6 +71,7 @@ struct EvalOptions {
   // When set, every candidate's disparities are written to SAVE/<label>/<sequence>/
   // 000000.pfm … (each sequence folder appears when complete).
   std::string savePredictions;
+  bool overwritePredictions = false;  // replace a sequence's earlier saved predictions
   MethodContext context;
   // The RAFT checkpoint of MetricFlow::Raft (the release uses raft-things), or the
   // deterministic weights.
@@ -87,6 +88,6 @@ EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options
 // T,1,H,W disparities from DIR/<sequence> (see Candidate); throws naming the folder or
 // file when there are fewer than `frames` or a size differs.
 ref::HostTensor readPredictions(const std::string& dir, const std::string& sequence, int frames, int height, int width);
-void writePredictions(const std::string& dir, const ref::HostTensor& disparities);
+void writePredictions(const std::string& dir, const ref::HostTensor& disparities, bool overwrite = false);
 
 }  // namespace bidacl::eval

@@ -1,13 +1,10 @@
 #include "video/input/disparity_frames.h"
 
-#include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 #include "video/classic/sgbm.h"
+#include "video/io/disparity_file.h"
 #include "video/io/frame_list.h"
-#include "video/io/image.h"
-#include "video/io/pfm.h"
 
 namespace bidacl::input {
 
@@ -15,16 +12,13 @@ DisparityFrames::DisparityFrames(const std::string& dir) : files_(io::listFrames
 
 ref::HostTensor DisparityFrames::read(int i, int height, int width) const {
   const std::string& file = path(i);
-  std::string ext = file.substr(file.size() - 4);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  ref::HostTensor d = ext == ".pfm" ? io::readPfm(file) : io::readDisparityPng16(file);
+  ref::HostTensor d = io::readDisparityMap(file, i);
   if (d.shape != ocl::Shape{1, height, width})
     throw std::runtime_error(file + ": a disparity map of " + ocl::shapeString(d.shape) + ", the left frames are " +
                              ocl::shapeString({1, height, width}));
   ref::HostTensor valid(d.shape);
   for (size_t k = 0; k < d.data.size(); ++k) {
     const float v = d.data[k];
-    if (!std::isfinite(v)) throw std::runtime_error(file + ": holds infinite or NaN disparities");
     if (v < 0)
       throw std::runtime_error(file + ": holds negative disparities (" + std::to_string(v) +
                                "); bidacl stabilize takes positive ones");

@@ -15,8 +15,8 @@ class DisparityFrames {
   int frameCount() const { return static_cast<int>(files_.size()); }
   const std::string& path(int i) const { return files_.at(i); }
   // Frame i as (1, H, W) positive pixels, refused (naming the file) when its size is not
-  // H×W or it holds negative, infinite or NaN values. Invalid pixels (0, as KITTI marks
-  // them) are filled as SGBM's holes are (classic::fillInvalid): the stabilizer needs a
+  // H×W or it holds negative or NaN values. Invalid pixels (KITTI's 0, PFM's ±inf:
+  // io::readDisparityMap) are filled as SGBM's holes are (classic::fillInvalid): the stabilizer needs a
   // dense map.
   ref::HostTensor read(int i, int height, int width) const;
 

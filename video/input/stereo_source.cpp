@@ -65,13 +65,17 @@ class VideoReader {
   explicit VideoReader(std::string path) : path_(std::move(path)) {
     if (!std::filesystem::exists(path_)) throw std::runtime_error(path_ + ": no such file");
     open();
-    count_ = static_cast<int>(cap_.get(cv::CAP_PROP_FRAME_COUNT));
-    if (count_ <= 0) {  // containers without a frame count: decode once to count
-      count_ = 0;
-      cv::Mat m;
-      while (cap_.read(m)) ++count_;
-      open();
+    const double header = cap_.get(cv::CAP_PROP_FRAME_COUNT);
+    // The container's count is only a claim: it is trusted once its last frame decodes.
+    if (header >= 1 && header < 1e9 && lastFrameDecodes(static_cast<int>(header))) {
+      count_ = static_cast<int>(header);
+    } else {
+      count_ = decodedFrames();
+      if (header >= 1 && count_ > 0)
+        throw std::runtime_error(path_ + ": the header says " + std::to_string(static_cast<long long>(header)) +
+                                 " frames, the file decodes " + std::to_string(count_) + " (a truncated or damaged video)");
     }
+    open();
     if (count_ <= 0) throw std::runtime_error(path_ + ": the video holds no frames");
   }
   int count() const { return count_; }
@@ -91,6 +95,17 @@ class VideoReader {
   }
 
  private:
+  bool lastFrameDecodes(int count) {
+    cv::Mat m;
+    return cap_.set(cv::CAP_PROP_POS_FRAMES, count - 1) && cap_.read(m) && !m.empty();
+  }
+  int decodedFrames() {
+    open();
+    int n = 0;
+    cv::Mat m;
+    while (cap_.read(m)) ++n;
+    return n;
+  }
   void open() {
     cap_.release();
     if (!cap_.open(path_)) throw std::runtime_error(path_ + ": cannot open the video");
@@ -200,7 +215,10 @@ FrameRange FrameRange::parse(const std::string& text) {
     return v;
   };
   if (colon == std::string::npos) throw std::invalid_argument("--frames expects A:B (B exclusive), got '" + text + "'");
-  return {number(text.substr(0, colon), 0), number(text.substr(colon + 1), -1)};
+  const FrameRange r{number(text.substr(0, colon), 0), number(text.substr(colon + 1), -1)};
+  if (r.end >= 0 && r.begin >= r.end)
+    throw std::invalid_argument("--frames " + text + ": A must be below B (frames A to B-1), or B left empty");
+  return r;
 }
 
 std::unique_ptr<StereoSource> openDirectories(const std::string& l, const std::string& r) {

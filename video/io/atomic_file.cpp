@@ -8,7 +8,7 @@
 namespace bidacl::io {
 
 AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), tmp_(path_ + ".tmp-" + std::to_string(::getpid())) {
+    : path_(std::move(path)), tmp_(path_ + ".tmp-" + std::to_string(::getpid())), cleanup_(tmp_) {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error(path_ + ": cannot create (" + std::error_code(errno, std::generic_category()).message() + ")");
 }

@@ -2,10 +2,13 @@
 #include <fstream>
 #include <string>
 
+#include "video/io/interrupt.h"
+
 namespace bidacl::io {
 
 // A file written under a temporary name and renamed into place by commit(), so a
-// reader never sees half a file; without commit() the temporary is removed.
+// reader never sees half a file; without commit() (or on SIGINT/SIGTERM, io::InterruptCleanup)
+// the temporary is removed.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -18,6 +21,7 @@ class AtomicFile {
 
  private:
   std::string path_, tmp_;
+  InterruptCleanup cleanup_;
   std::ofstream out_;
   bool done_ = false;
 };

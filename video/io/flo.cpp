@@ -1,9 +1,10 @@
 #include "video/io/flo.h"
 
 #include <cstdint>
-#include <fstream>
+#include <cstring>
 #include <stdexcept>
 
+#include "net/checkpoint/bytes.h"
 #include "video/io/atomic_file.h"
 
 namespace bidacl::io {
@@ -13,22 +14,27 @@ constexpr float kMagic = 202021.25f;
 }
 
 ref::HostTensor readFlo(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  const checkpoint::Bytes bytes = checkpoint::readFile(path);
+  return parseFlo(bytes.data, bytes.size, path);
+}
+
+ref::HostTensor parseFlo(const uint8_t* data, size_t size, const std::string& path) {
   float magic = 0;
   int32_t wh[2] = {0, 0};
-  in.read(reinterpret_cast<char*>(&magic), 4);
-  in.read(reinterpret_cast<char*>(wh), 8);
-  if (!in || magic != kMagic) throw std::runtime_error(path + ": not a Middlebury .flo file (bad magic)");
+  if (size >= 4) std::memcpy(&magic, data, 4);
+  if (size < 12 || magic != kMagic) throw std::runtime_error(path + ": not a Middlebury .flo file (bad magic)");
+  std::memcpy(wh, data + 4, 8);
   const int32_t w = wh[0], h = wh[1];
-  if (w <= 0 || h <= 0 || w > (1 << 16) || h > (1 << 16))
+  if (w <= 0 || h <= 0)
     throw std::runtime_error(path + ": .flo size " + std::to_string(w) + "x" + std::to_string(h) + " is invalid");
-  const size_t n = static_cast<size_t>(w) * h;
+  // Checked against the file before anything is allocated: a header may claim any size.
+  const uint64_t n = static_cast<uint64_t>(w) * static_cast<uint64_t>(h), bytes = 8 * n, available = size - 12;
+  if (bytes != available)
+    throw std::runtime_error(path + ": the .flo header says " + std::to_string(w) + "x" + std::to_string(h) + " (" +
+                             std::to_string(bytes) + " bytes of data), the file holds " + std::to_string(available) +
+                             " bytes after the header");
   std::vector<float> raw(2 * n);
-  in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size() * 4));
-  if (static_cast<size_t>(in.gcount()) != raw.size() * 4)
-    throw std::runtime_error(path + ": .flo data ends after " + std::to_string(in.gcount()) + " of " +
-                             std::to_string(raw.size() * 4) + " bytes");
+  std::memcpy(raw.data(), data + 12, bytes);
   ref::HostTensor out({2, h, w});
   for (size_t i = 0; i < n; ++i) {
     out.data[i] = raw[2 * i];

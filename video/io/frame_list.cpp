@@ -35,7 +35,7 @@ bool naturalLess(const std::string& a, const std::string& b) {
 
 std::vector<std::string> listFrames(const std::string& dir, const std::vector<std::string>& extensionsIn) {
   namespace fs = std::filesystem;
-  static const std::vector<std::string> kImages = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pfm", ".ppm"};
+  static const std::vector<std::string> kImages = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".ppm"};
   const auto& extensions = extensionsIn.empty() ? kImages : extensionsIn;
   std::error_code ec;
   if (!fs::exists(dir, ec)) throw std::runtime_error(dir + ": no such directory");

@@ -11,13 +11,17 @@ namespace bidacl::io {
 
 std::string readGzip(const std::string& path) {
   const checkpoint::Bytes in = checkpoint::readFile(path);
-  if (in.size < 2 || in.data[0] != 0x1f || in.data[1] != 0x8b) throw std::runtime_error(path + ": not a gzip file");
-  if (in.size > 0xFFFFFFFFu) throw std::runtime_error(path + ": larger than 4 GB, not an annotation file");
+  return inflateGzip(in.data, in.size, path);
+}
+
+std::string inflateGzip(const uint8_t* data, size_t size, const std::string& path) {
+  if (size < 2 || data[0] != 0x1f || data[1] != 0x8b) throw std::runtime_error(path + ": not a gzip file");
+  if (size > 0xFFFFFFFFu) throw std::runtime_error(path + ": larger than 4 GB, not an annotation file");
   z_stream zs{};
   // 16 + MAX_WBITS: expect the gzip wrapper (header and CRC trailer), not a raw stream.
   if (inflateInit2(&zs, 16 + MAX_WBITS) != Z_OK) throw std::runtime_error(path + ": zlib initialisation failed");
-  zs.next_in = const_cast<Bytef*>(in.data);
-  zs.avail_in = static_cast<uInt>(in.size);
+  zs.next_in = const_cast<Bytef*>(data);
+  zs.avail_in = static_cast<uInt>(size);
   std::string out;
   char buffer[1 << 16];
   int rc = Z_OK;

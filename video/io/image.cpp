@@ -1,19 +1,81 @@
 #include "video/io/image.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "net/checkpoint/bytes.h"
 #include "video/io/atomic_file.h"
 
 namespace bidacl::io {
 
-ref::HostTensor readRgb(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
-  cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+namespace {
+
+uint32_t bigEndian32(const uint8_t* p) {
+  return (uint32_t(p[0]) << 24) | (uint32_t(p[1]) << 16) | (uint32_t(p[2]) << 8) | uint32_t(p[3]);
+}
+
+// PNG: the 8-byte signature, then the IHDR chunk (length, "IHDR", width, height, bit
+// depth, colour type).
+bool isPng(const uint8_t* data, size_t size) {
+  static const uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return size >= 8 && std::memcmp(data, kSignature, 8) == 0;
+}
+
+void checkPngHeader(const uint8_t* data, size_t size, const std::string& path) {
+  if (!isPng(data, size)) return;
+  if (size < 26 || std::memcmp(data + 12, "IHDR", 4) != 0) throw std::runtime_error(path + ": a PNG without its IHDR header");
+  const uint64_t w = bigEndian32(data + 16), h = bigEndian32(data + 20);
+  const int depth = data[24], colour = data[25];
+  const int channels = colour == 0 ? 1 : colour == 2 ? 3 : colour == 3 ? 1 : colour == 4 ? 2 : colour == 6 ? 4 : 0;
+  if (w == 0 || h == 0 || channels == 0 || (depth != 1 && depth != 2 && depth != 4 && depth != 8 && depth != 16))
+    throw std::runtime_error(path + ": a PNG header with size " + std::to_string(w) + "x" + std::to_string(h) +
+                             ", bit depth " + std::to_string(depth) + ", colour type " + std::to_string(colour));
+  // Raw rows: one filter byte each, then the packed samples.
+  const uint64_t raw = h * (1 + (w * channels * depth + 7) / 8);
+  constexpr uint64_t kDeflateMaxRatio = 1032;
+  if (raw / kDeflateMaxRatio > size)
+    throw std::runtime_error(path + ": the PNG header says " + std::to_string(w) + "x" + std::to_string(h) + " (" +
+                             std::to_string(raw) + " bytes once inflated), more than the file's " + std::to_string(size) +
+                             " bytes can hold");
+}
+
+}  // namespace
+
+cv::Mat decodeImage(const uint8_t* data, size_t size, const std::string& path) {
+  checkPngHeader(data, size, path);
+  cv::Mat m;
+  try {
+    m = cv::imdecode(cv::Mat(1, static_cast<int>(std::min<size_t>(size, INT32_MAX)), CV_8UC1, const_cast<uint8_t*>(data)),
+                     cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path + ": not a readable image (" + e.what() + ")");
+  }
   if (m.empty()) throw std::runtime_error(path + ": not a readable image");
+  return m;
+}
+
+namespace {
+checkpoint::Bytes readImageBytes(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": no such file");
+  checkpoint::Bytes bytes = checkpoint::readFile(path);
+  if (bytes.size > INT32_MAX) throw std::runtime_error(path + ": larger than 2 GB, not an image bidacl reads");
+  return bytes;
+}
+}  // namespace
+
+cv::Mat readImage(const std::string& path) {
+  const checkpoint::Bytes bytes = readImageBytes(path);
+  return decodeImage(bytes.data, bytes.size, path);
+}
+
+ref::HostTensor readRgb(const std::string& path) {
+  cv::Mat m = readImage(path);
   double scale = 1.0;
   if (m.depth() == CV_16U) scale = 255.0 / 65535.0;
   else if (m.depth() != CV_8U) throw std::runtime_error(path + ": unsupported pixel depth (8- or 16-bit images only)");
@@ -65,16 +127,25 @@ void writeImage8(const std::string& path, const ref::HostTensor& image) {
   writeEncoded(path, m);
 }
 
-ref::HostTensor readDisparityPng16(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
-  cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (m.empty()) throw std::runtime_error(path + ": not a readable image");
+namespace {
+ref::HostTensor disparityFromPng16(const cv::Mat& m, const std::string& path) {
   if (m.depth() != CV_16U || m.channels() != 1)
     throw std::runtime_error(path + ": a disparity PNG must be 16-bit single-channel (KITTI: disparity·256)");
   ref::HostTensor out({1, m.rows, m.cols});
   for (int y = 0; y < m.rows; ++y)
     for (int x = 0; x < m.cols; ++x) out.data[static_cast<size_t>(y) * m.cols + x] = m.at<uint16_t>(y, x) / 256.f;
   return out;
+}
+}  // namespace
+
+ref::HostTensor readDisparityPng16(const std::string& path) {
+  const checkpoint::Bytes bytes = readImageBytes(path);
+  return decodeDisparityPng16(bytes.data, bytes.size, path);
+}
+
+ref::HostTensor decodeDisparityPng16(const uint8_t* data, size_t size, const std::string& path) {
+  if (!isPng(data, size)) throw std::runtime_error(path + ": not a PNG file (a disparity PNG is KITTI's 16-bit PNG)");
+  return disparityFromPng16(decodeImage(data, size, path), path);
 }
 
 void writeDisparityPng16(const std::string& path, const ref::HostTensor& disparity) {

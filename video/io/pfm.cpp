@@ -1,11 +1,15 @@
 #include "video/io/pfm.h"
 
+#include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "net/checkpoint/bytes.h"
 #include "video/io/atomic_file.h"
 
 namespace bidacl::io {
@@ -15,10 +19,35 @@ namespace {
   throw std::runtime_error(path + ": not a valid PFM file: " + what);
 }
 
-std::string token(std::istream& in, const std::string& path) {
-  std::string t;
-  if (!(in >> t)) bad(path, "header ends early");
-  return t;
+// The header's whitespace-separated fields, read from the bytes with bounds checks.
+class HeaderReader {
+ public:
+  HeaderReader(const uint8_t* data, size_t size, const std::string& path) : data_(data), size_(size), path_(path) {}
+  std::string token() {
+    while (pos_ < size_ && std::isspace(data_[pos_])) ++pos_;
+    std::string t;
+    while (pos_ < size_ && !std::isspace(data_[pos_]) && t.size() < 32) t += static_cast<char>(data_[pos_++]);
+    if (t.empty()) bad(path_, "header ends early");
+    return t;
+  }
+  // Past the single whitespace byte that ends the header.
+  size_t dataStart() {
+    if (pos_ >= size_ || !std::isspace(data_[pos_])) bad(path_, "header ends early");
+    return pos_ + 1;
+  }
+
+ private:
+  const uint8_t* data_;
+  size_t size_, pos_ = 0;
+  const std::string& path_;
+};
+
+long dimension(const std::string& t, const std::string& path) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(t.c_str(), &end, 10);
+  if (*end != 0 || errno != 0 || v <= 0) bad(path, "width or height '" + t + "' is not a positive integer");
+  return v;
 }
 
 bool hostIsLittleEndian() {
@@ -31,28 +60,34 @@ bool hostIsLittleEndian() {
 }  // namespace
 
 ref::HostTensor readPfm(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  const std::string magic = token(in, path);
+  const checkpoint::Bytes bytes = checkpoint::readFile(path);
+  return parsePfm(bytes.data, bytes.size, path);
+}
+
+ref::HostTensor parsePfm(const uint8_t* data, size_t size, const std::string& path) {
+  HeaderReader header(data, size, path);
+  const std::string magic = header.token();
   if (magic != "Pf" && magic != "PF") bad(path, "magic '" + magic.substr(0, 8) + "' is neither Pf nor PF");
   const int c = magic == "PF" ? 3 : 1;
-  long w = 0, h = 0;
-  double scale = 0;
-  try {
-    w = std::stol(token(in, path));
-    h = std::stol(token(in, path));
-    scale = std::stod(token(in, path));
-  } catch (const std::logic_error&) {
-    bad(path, "width, height or scale is not a number");
-  }
-  if (w <= 0 || h <= 0 || w > (1 << 16) || h > (1 << 16)) bad(path, "size " + std::to_string(w) + "x" + std::to_string(h));
-  if (scale == 0) bad(path, "scale is 0");
-  in.get();  // the single whitespace byte before the data
-  const size_t n = static_cast<size_t>(w) * h * c;
+  const long w = dimension(header.token(), path), h = dimension(header.token(), path);
+  const std::string scaleText = header.token();
+  char* end = nullptr;
+  const double scale = std::strtod(scaleText.c_str(), &end);
+  if (*end != 0) bad(path, "scale '" + scaleText + "' is not a number");
+  // The scale's sign is the byte order: 0, NaN or ±inf leaves it undefined.
+  if (scale == 0 || !std::isfinite(scale)) bad(path, "scale '" + scaleText + "' is not a finite non-zero number");
+  const size_t first = header.dataStart();
+  // Checked against the file before anything is allocated: a header may claim any size.
+  const size_t available = size - first;
+  uint64_t pixels = 0, bytes = 0;
+  const bool overflows = checkpoint::mulOverflows(w, h, pixels) || checkpoint::mulOverflows(pixels, 4 * c, bytes);
+  if (overflows || bytes != available)
+    bad(path, "the header says " + std::to_string(w) + "x" + std::to_string(h) + "x" + std::to_string(c) + " (" +
+                  (overflows ? std::string("more than 2^64") : std::to_string(bytes)) + " bytes of data), the file holds " +
+                  std::to_string(available) + " bytes after the header");
+  const size_t n = static_cast<size_t>(pixels) * c;
   std::vector<float> raw(n);
-  in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(n * sizeof(float)));
-  if (static_cast<size_t>(in.gcount()) != n * sizeof(float))
-    bad(path, "data ends after " + std::to_string(in.gcount()) + " of " + std::to_string(n * sizeof(float)) + " bytes");
+  std::memcpy(raw.data(), data + first, n * sizeof(float));
   const bool fileLittle = scale < 0;
   if (fileLittle != hostIsLittleEndian())
     for (auto& v : raw) {

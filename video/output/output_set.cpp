@@ -18,7 +18,7 @@ OutputSet::OutputSet(OutputOptions options, int frames, int height, int width)
       frames_(frames),
       height_(height),
       width_(width),
-      dir_(options_.dir),
+      dir_(options_.dir, options_.overwrite),
       scale_(options_.rangeLow, options_.rangeHigh),
       written_(frames, false),
       names_(frames),

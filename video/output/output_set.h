@@ -13,6 +13,7 @@ namespace bidacl::output {
 
 struct OutputOptions {
   std::string dir;
+  bool overwrite = false;  // replace a non-empty existing dir (io::OutputDir)
   bool pfm = true;        // <name>.pfm: float disparity (pixels)
   bool png16 = false;     // <name>.png: KITTI 16-bit (disparity·256)
   bool npy = false;       // disparity.npy: every frame stacked, (T, H, W) float32 (assembled at the end)

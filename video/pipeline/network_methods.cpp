@@ -154,7 +154,8 @@ const std::vector<NetworkMethod>& networkMethods() {
       {"bidastereo", "BiDAStereo over windows of frames", 20, 20, 2,
        [](ocl::Runtime& rt, const NetworkSettings& s) -> std::unique_ptr<NetworkMethodRun> {
          return std::make_unique<BiDAStereoRun>(rt, s);
-       }},
+       },
+       2},
   };
   return all;
 }

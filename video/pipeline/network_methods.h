@@ -31,6 +31,7 @@ struct NetworkMethod {
   // Builds the networks (settings.iters already resolved); throws naming a checkpoint
   // that does not fit.
   std::unique_ptr<NetworkMethodRun> (*build)(ocl::Runtime& rt, const NetworkSettings& settings);
+  int minimumIters = 1;  // BiDAStereo's cascade refines at two scales: 2
 };
 
 // The network methods, in the order `bidacl run --help` lists them; each is added here

@@ -141,11 +141,7 @@ SequenceReport writeSequence(const Scene& scene, const Effects& effects, int fra
 
 void writeDataset(const DatasetOptions& o, const std::function<void(const SequenceReport&)>& progress) {
   validate(o);
-  for (int i = 0; i < o.sequences; ++i) {
-    const fs::path existing = fs::path(o.out) / layout::sequenceName(i);
-    if (fs::exists(existing)) throw std::runtime_error(existing.string() + " exists: remove it or write to another directory");
-  }
-  io::OutputDir out(o.out);
+  io::OutputDir out(o.out, o.overwrite);
   for (int i = 0; i < o.sequences; ++i) {
     const std::string name = layout::sequenceName(i);
     const Scene scene = generateScene(o.scene, sequenceSeed(o.seed, i));

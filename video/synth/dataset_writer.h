@@ -14,6 +14,7 @@ namespace bidacl::synth {
 // sequenceSeed(seed, i): a sequence does not change when more are requested.
 struct DatasetOptions {
   std::string out;
+  bool overwrite = false;  // replace a non-empty existing `out` (io::OutputDir)
   int sequences = 1;
   uint64_t seed = 1;
   SceneOptions scene;

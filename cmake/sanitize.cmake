@@ -1,0 +1,15 @@
+# -DBIDACL_SANITIZE=ON: everything (library, tool, tests, benches) with AddressSanitizer
+# and UndefinedBehaviorSanitizer; undefined behaviour aborts (no recovery), so a report
+# fails its test. Build it in a separate directory: it is slow and its binaries larger.
+# Leak reports from the OpenCL driver's own allocations are suppressed (sanitize.supp);
+# the tests set ASAN_OPTIONS/LSAN_OPTIONS/UBSAN_OPTIONS themselves (tests/CMakeLists.txt).
+option(BIDACL_SANITIZE "build with ASan + UBSan" OFF)
+if(BIDACL_SANITIZE)
+  set(BIDACL_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${BIDACL_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+  set(BIDACL_SANITIZE_ENV
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1"
+      "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/cmake/sanitize.supp:print_suppressions=0"
+      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
