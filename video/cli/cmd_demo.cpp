@@ -7,11 +7,11 @@ namespace bidacl::cli {
 namespace {
 
 const std::vector<Option> kOptions = {
-    {"out", true, "bidacl-demo", "where the demo writes its data, outputs and metrics"},
-    {"frames", true, "12", "length of the built-in sequence"},
-    {"size", true, "160x320", "its size HxW"},
-    {"seed", true, "1", "its random scene"},
-    {"device", true, "", "OpenCL device: 'P:D' or part of its name"},
+    {"out", true, "bidacl-demo", "where the demo writes its data, outputs and metrics", nonEmpty()},
+    {"frames", true, "12", "length of the built-in sequence", integer(2, 10000)},
+    {"size", true, "160x320", "its size HxW", nonEmpty()},
+    {"seed", true, "1", "its random scene", integer(0, 2147483647.0)},
+    {"device", true, "", "OpenCL device: 'P:D' or part of its name", nonEmpty()},
     {"quiet", false, "", "no progress on stderr"},
 };
 

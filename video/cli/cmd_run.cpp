@@ -15,9 +15,9 @@ namespace {
 
 std::vector<Option> options() {
   std::vector<Option> o = {
-      {"method", true, "sgbm+filter", "one of: " + pipeline::methodNames() + " (listed below)"},
-      {"chunk", true, "20", "frames per chunk of the filter (device memory is bounded by chunk + look-ahead)"},
-      {"lookahead", true, "10", "frames past a chunk where its backward pass starts"},
+      {"method", true, "sgbm+filter", "one of: " + pipeline::methodNames() + " (listed below)", nonEmpty()},
+      {"chunk", true, "20", "frames per chunk of the filter (device memory is bounded by chunk + look-ahead)", integer(1, 100000)},
+      {"lookahead", true, "10", "frames past a chunk where its backward pass starts", integer(0, 100000)},
       {"causal", false, "", "live mode: emit each frame once --lookahead later frames are in"},
   };
   for (const auto& group : {networkOptions(), inputOptions(), outputOptions(), runtimeOptions()})
@@ -29,11 +29,12 @@ int run(const std::vector<std::string>& argv) {
   Args args("run", options(), argv);
   pipeline::RunSettings s;
   s.method = args.get("method");
-  pipeline::checkMethod(s.method);
   s.network = networkSettings(args);
   if (args.has("chunk")) s.chunk = args.getInt("chunk");
   if (args.has("lookahead")) s.lookahead = args.getInt("lookahead");
   s.causal = args.flag("causal");
+  pipeline::checkSettings(s);
+  checkOutputPaths(args, inputPaths(args));
   InputSize original;
   auto source = openInput(args, original);
   const auto settings = outputSettings(args);
@@ -51,7 +52,14 @@ int run(const std::vector<std::string>& argv) {
                                 confidenceSink(*outputs, *source, original)};
   };
   callbacks.retrying = [](const std::string& note) { std::fprintf(stderr, "bidacl run: %s\n", note.c_str()); };
-  const auto report = pipeline::runMethod(rt, *source, s, callbacks);
+  pipeline::RunReport report;
+  try {
+    report = pipeline::runMethod(rt, *source, s, callbacks);
+  } catch (const std::exception& e) {
+    if (!args.has("max-memory") || !pipeline::isOutOfMemory(e)) throw;
+    std::throw_with_nested(std::runtime_error("the run does not fit the --max-memory budget of " +
+                                              args.get("max-memory") + " MB; the device reported: " + e.what()));
+  }
   progress->done();
   outputs->finish();
   reportRun(args, s.method, report);

@@ -6,11 +6,14 @@ namespace bidacl::cli {
 
 std::vector<Option> networkOptions() {
   return {
-      {"weights", true, "", "checkpoint of the method's network (.pth or .safetensors): RAFT-Stereo, IGEV-Stereo, BiDAStereo, SEA-RAFT or RAFT"},
-      {"stabilizer-weights", true, "", "BiDAStabilizer checkpoint of the +stabilizer methods"},
-      {"iters", true, "", "refinement iterations (default: 32 for raftstereo and igevstereo, 20 for bidastereo and raft, 4 for searaft)"},
-      {"window", true, "", "frames per window (default: 50 for the stabilizer, 20 for bidastereo, where 0 = the whole sequence)"},
-      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems"},
+      {"weights", true, "", "checkpoint of the method's network (.pth or .safetensors): RAFT-Stereo, IGEV-Stereo, BiDAStereo, SEA-RAFT or RAFT",
+       nonEmpty(), {}, {"deterministic-weights"}},
+      {"stabilizer-weights", true, "", "BiDAStabilizer checkpoint of the +stabilizer methods", nonEmpty(), {}, {"deterministic-weights"}},
+      {"iters", true, "", "refinement iterations (default: 32 for raftstereo and igevstereo, 20 for bidastereo and raft, 4 for searaft)",
+       integer(1, 1000)},
+      {"window", true, "", "frames per window (default: 50 for the stabilizer, 20 for bidastereo, where 0 = the whole sequence)",
+       integer(0, 100000)},
+      {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems", {}, {}, {"deterministic-weights"}},
       {"deterministic-weights", false, "", "use the parity tests' deterministic weights (docs/release-conventions.md), not checkpoints"},
   };
 }

@@ -1,5 +1,6 @@
 #include "video/demo/demo.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <mutex>
 
@@ -22,6 +23,16 @@ namespace {
 namespace fs = std::filesystem;
 using Stream = datasets::SyntheticSequence::Stream;
 
+// Before anything is written: SGBM needs room for its block, and the metrics' DIS flow
+// 12 pixels each way (SGBM's search range is padded on the left, so it sets no minimum).
+void requireDemoSize(int height, int width) {
+  const int minimum = std::max(classic::SgbmParams{}.blockSize, 12);
+  if (height >= minimum && width >= minimum) return;
+  throw std::invalid_argument("--size " + std::to_string(height) + "x" + std::to_string(width) +
+                              ": the demo needs frames of at least " + std::to_string(minimum) + "x" +
+                              std::to_string(minimum) + " (HxW): SGBM's block and the metrics' DIS flow");
+}
+
 // Writes OUT/data/seq0000, replacing the demo's own earlier sequence and nothing else.
 datasets::SyntheticSequence render(const DemoOptions& o) {
   synth::DatasetOptions data;
@@ -31,6 +42,7 @@ datasets::SyntheticSequence render(const DemoOptions& o) {
   data.scene.width = o.width;
   data.scene.frames = o.frames;
   synth::validate(data);
+  requireDemoSize(o.height, o.width);
   const fs::path previous = fs::path(data.out) / "seq0000";
   if (fs::exists(previous / "render.json")) fs::remove_all(previous);
   else if (fs::exists(previous)) throw std::runtime_error(previous.string() + " exists and was not written by bidacl demo");
@@ -49,6 +61,7 @@ ref::HostTensor runMethod(ocl::Runtime& rt, const datasets::SyntheticSequence& s
   const int T = source->frameCount(), H = source->height(), W = source->width();
   output::OutputOptions o;
   o.dir = dir;
+  o.overwrite = true;  // the demo's own outputs of an earlier run
   o.preview = true;
   o.sliceRows = {H / 2};
   output::OutputSet outputs(o, T, H, W);

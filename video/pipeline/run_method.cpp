@@ -21,8 +21,6 @@ std::string givenNetworkOption(const NetworkSettings& n) {
 }
 
 RunReport runWeightFree(ocl::Runtime& rt, input::StereoSource& source, const RunSettings& s, const RunCallbacks& c) {
-  const std::string given = givenNetworkOption(s.network);
-  if (!given.empty()) throw std::invalid_argument(s.method + " is weight-free: --" + given + " is for the network methods");
   ClassicOptions o;
   o.filter = s.method == "sgbm+filter";
   o.chunk = s.chunk.value_or(o.chunk);
@@ -49,11 +47,6 @@ RunReport runWeightFree(ocl::Runtime& rt, input::StereoSource& source, const Run
 
 RunReport runNetworkMethod(ocl::Runtime& rt, input::StereoSource& source, const NetworkMethod& method,
                            const RunSettings& s, const RunCallbacks& c) {
-  if (s.chunk || s.lookahead || s.causal) {
-    const char* given = s.chunk ? "chunk" : s.lookahead ? "lookahead" : "causal";
-    throw std::invalid_argument(std::string("--") + given + " is for sgbm+filter; " + method.name + " takes --window");
-  }
-  if (s.confidence) throw std::invalid_argument("--confidence is available for sgbm and sgbm+filter only");
   NetworkSettings network = s.network;
   if (network.iters == 0) network.iters = method.defaultIters;
   const int window = network.window >= 0 ? network.window : method.defaultWindow;
@@ -85,9 +78,33 @@ void checkMethod(const std::string& method) {
     throw std::invalid_argument("--method '" + method + "' is not available (" + methodNames() + ")");
 }
 
+void checkSettings(const RunSettings& s) {
+  checkMethod(s.method);
+  const NetworkMethod* network = findNetworkMethod(s.method);
+  if (s.method != "sgbm+filter" && (s.chunk || s.lookahead || s.causal)) {
+    const char* given = s.chunk ? "chunk" : s.lookahead ? "lookahead" : "causal";
+    throw std::invalid_argument(std::string("--") + given + " is for sgbm+filter" +
+                                (network ? "; " + s.method + " takes --window" : std::string()));
+  }
+  if (!network) {
+    const std::string given = givenNetworkOption(s.network);
+    if (!given.empty()) throw std::invalid_argument(s.method + " is weight-free: --" + given + " is for the network methods");
+    return;
+  }
+  if (s.confidence) throw std::invalid_argument("--confidence is available for sgbm and sgbm+filter only");
+  const int iters = s.network.iters;
+  if (iters != 0 && network->defaultIters == 0)
+    throw std::invalid_argument("--iters does nothing for " + s.method + " (it has no refinement iterations)");
+  if (iters != 0 && iters < network->minimumIters)
+    throw std::invalid_argument("--iters " + std::to_string(iters) + ": " + s.method + " needs at least " +
+                                std::to_string(network->minimumIters) + " iterations");
+  if (!s.network.stabilizerWeights.file.empty() && s.method.find("+stabilizer") == std::string::npos)
+    throw std::invalid_argument("--stabilizer-weights is for the +stabilizer methods, not " + s.method);
+}
+
 RunReport runMethod(ocl::Runtime& rt, input::StereoSource& source, const RunSettings& settings,
                     const RunCallbacks& callbacks) {
-  checkMethod(settings.method);
+  checkSettings(settings);
   if (const auto* network = findNetworkMethod(settings.method))
     return runNetworkMethod(rt, source, *network, settings, callbacks);
   return runWeightFree(rt, source, settings, callbacks);
@@ -104,9 +121,9 @@ void retryWithSmallerWindows(ocl::Runtime& rt, int window, int frames, int minim
       if (!isOutOfMemory(e)) throw;
       const int smaller = smallerWindow(window, frames, minimum);
       if (smaller == 0)
-        throw std::runtime_error(std::string(e.what()) + " (with a window of " +
-                                 std::to_string(window == 0 ? frames : std::min(window, frames)) +
-                                 " frames; smaller windows do not help)");
+        std::throw_with_nested(std::runtime_error("out of device memory with a window of " +
+                                                  std::to_string(window == 0 ? frames : std::min(window, frames)) +
+                                                  " frames, and smaller windows do not help: " + e.what()));
       if (retrying) retrying("the device ran out of memory; retrying with --window " + std::to_string(smaller));
       window = smaller;
       rt.pool().trim();

@@ -25,6 +25,9 @@ struct RunSettings {
 // `method` is not one of them.
 std::string methodNames();
 void checkMethod(const std::string& method);
+// Refuses the settings that do not fit the method or do nothing for it, naming the option
+// (runMethod checks them too; the CLI calls this before it reads any input).
+void checkSettings(const RunSettings& settings);
 
 // Where one attempt of a run delivers its frames (positive disparities at the
 // processing resolution, called from worker threads). `confidence` is set when
