@@ -7,18 +7,6 @@
 
 namespace bidacl::ocl {
 
-std::string shapeString(const Shape& s) {
-  std::string r = "(";
-  for (size_t i = 0; i < s.size(); ++i) r += (i ? "," : "") + std::to_string(s[i]);
-  return r + ")";
-}
-
-int64_t shapeCount(const Shape& s) {
-  int64_t n = 1;
-  for (auto d : s) n *= d;
-  return n;
-}
-
 Tensor::Tensor(Runtime& rt, Shape shape) : runtime_(&rt), shape_(std::move(shape)) {
   for (auto d : shape_)
     if (d <= 0) throw std::invalid_argument("tensor shape " + shapeString(shape_) + " has an empty or negative dimension");

@@ -6,15 +6,12 @@
 #include <vector>
 
 #include "cl/buffer_pool.h"
+#include "cl/shape.h"
 
 namespace bidacl::ocl {
 
 class Runtime;
 struct Queue;
-
-using Shape = std::vector<int64_t>;
-std::string shapeString(const Shape& s);
-int64_t shapeCount(const Shape& s);
 
 // A float32 device tensor: NCHW (or N,C,T,H,W), dense in every dimension but the first.
 // `batchStride` (elements between consecutive n) is C·H·W for a plain tensor and larger

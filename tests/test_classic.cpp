@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "video/classic/dis_flow.h"
 #include "video/classic/sgbm.h"

@@ -1,8 +1,9 @@
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
-#include "cl/tensor.h"
+#include "cl/shape.h"
 
 namespace bidacl::ref {
 

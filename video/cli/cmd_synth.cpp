@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <stdexcept>
 
 #include "video/cli/args.h"
 #include "video/cli/commands.h"

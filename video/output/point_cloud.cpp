@@ -1,5 +1,6 @@
 #include "video/output/point_cloud.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
