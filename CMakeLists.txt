@@ -29,7 +29,8 @@ target_include_directories(bidacl_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(bidacl_core PUBLIC CL_HPP_TARGET_OPENCL_VERSION=120
   CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_TARGET_OPENCL_VERSION=120)
 target_compile_options(bidacl_core PRIVATE -Wall -Wextra)
-target_link_libraries(bidacl_core PUBLIC OpenCL::OpenCL clblast ${OpenCV_LIBS} Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
+target_link_libraries(bidacl_core PUBLIC OpenCL::OpenCL clblast ${OpenCV_LIBS} Eigen3::Eigen ZLIB::ZLIB Threads::Threads
+  nlohmann_json::nlohmann_json)
 target_include_directories(bidacl_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 file(GLOB BIDACL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/video/cli/*.cpp)

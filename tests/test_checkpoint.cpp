@@ -360,10 +360,39 @@ TEST_CASE("safetensors headers that lie are refused") {
             .find("unknown dtype 'C64'") != std::string::npos);
   CHECK(errorOf(file(R"({"w":{"dtype":"F32","shape":[4294967296,4294967296],"data_offsets":[0,8]}})", 8), "w.safetensors")
             .find("shape overflows") != std::string::npos);
-  CHECK(errorOf(file(R"({"w":{"dtype":"F32" "shape":[2]}})", 8), "w.safetensors").find("JSON: expected '}'") !=
-        std::string::npos);
+  const std::string syntax = errorOf(file(R"({"w":{"dtype":"F32" "shape":[2]}})", 8), "w.safetensors");
+  CHECK(syntax.find("w.safetensors: safetensors header: JSON: parse error at line 1, column 27") == 0);
+  CHECK(syntax.find("expected '}'") != std::string::npos);
   CHECK(errorOf(file("{\"w\":" + std::string(40, '[') + std::string(40, ']') + "}", 0), "w.safetensors")
             .find("JSON: nesting deeper than 32") != std::string::npos);
+}
+
+TEST_CASE("safetensors headers: a key given twice, integers out of range or written as reals, bad UTF-8") {
+  auto header = [](const std::string& json) {
+    std::vector<uint8_t> b(8 + json.size() + 8, 0);
+    const uint64_t n = json.size();
+    std::memcpy(b.data(), &n, 8);
+    std::copy(json.begin(), json.end(), b.begin() + 8);
+    return errorOf(b, "w.safetensors");
+  };
+  auto entry = [](const std::string& shape, const std::string& offsets) {
+    return R"({"dtype":"F32","shape":)" + shape + R"(,"data_offsets":)" + offsets + "}";
+  };
+  const std::string w = entry("[2]", "[0,8]");
+  CHECK(header("{\"w\":" + w + "}").empty());
+  CHECK(header("{\"w\":" + w + ",\"v\":" + w + "}").empty());  // two tensors may share bytes
+  CHECK(header("{\"w\":" + w + ",\"w\":" + w + "}") ==
+        "w.safetensors: safetensors header: JSON: member \"w\" given twice in one object");
+  CHECK(header(R"({"w":{"dtype":"F32","dtype":"F16","shape":[2],"data_offsets":[0,8]}})").find("member \"dtype\" given twice") !=
+        std::string::npos);
+  // Only within one object: the same names in sibling and nested objects are fine.
+  CHECK(header(R"({"__metadata__":{"w":"x"},"w":)" + w + "}").empty());
+  for (const char* shape : {"[2.0]", "[-2]", "[2e0]", "[18446744073709551616]", "[9223372036854775808,0]", "[\"2\"]"})
+    CHECK_MESSAGE(header("{\"w\":" + entry(shape, "[0,8]") + "}") == "w.safetensors: safetensors entry 'w': bad shape", shape);
+  for (const char* offsets : {"[0,8.0]", "[-0.0,8]", "[0,18446744073709551624]", "[null,8]"})
+    CHECK_MESSAGE(header("{\"w\":" + entry("[2]", offsets) + "}") == "w.safetensors: safetensors entry 'w': bad data_offsets",
+                  offsets);
+  CHECK(header("{\"w\xff\":" + w + "}").find("JSON: parse error") != std::string::npos);
 }
 
 namespace {

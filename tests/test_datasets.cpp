@@ -209,6 +209,12 @@ TEST_CASE("Dynamic Replica: errors name the annotation file or the frame file") 
   e = test::errorOf([&] { open("dynamic_replica", root); });
   CHECK(contains(e, jgz));
   CHECK(contains(e, "annotation 0: missing \"viewpoint\""));
+  writeGzip("[{\"sequence_name\": \"s\", \"camera_name\": \"left\", \"frame_number\": 4294967296}]");
+  CHECK(contains(test::errorOf([&] { open("dynamic_replica", root); }),
+                 jgz + ": annotation 0.frame_number: expected an integer from 0 to 2147483647"));
+  writeGzip("[{\"sequence_name\": \"s\", \"sequence_name\": \"t\"}]");
+  CHECK(test::errorOf([&] { open("dynamic_replica", root); }) ==
+        jgz + ": JSON: member \"sequence_name\" given twice in one object");
   writeGzip("[{\"sequence_name\": ");
   CHECK(contains(test::errorOf([&] { open("dynamic_replica", root); }), jgz + ": JSON:"));
   std::ofstream(jgz) << "plain text";

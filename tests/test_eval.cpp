@@ -239,6 +239,24 @@ TEST_CASE("the metric flow, shards and what cannot be evaluated") {
   CHECK(test::errorOf([] { eval::parseReport("{}", "r.json"); }) == "r.json: not a bidacl eval report");
 }
 
+TEST_CASE("reports: a field given twice and integers outside their field's range are refused") {
+  auto error = [](const std::string& text) { return test::errorOf([&] { eval::parseReport(text, "r.json"); }); };
+  CHECK(error(R"({"bidacl_eval": 1, "bidacl_eval": 1})") == "r.json: JSON: member \"bidacl_eval\" given twice in one object");
+  CHECK(error(R"({"bidacl_eval": 1, "results": [{"metrics": {"EPE": 1, "EPE": 2}}]})") ==
+        "r.json: JSON: member \"EPE\" given twice in one object");
+  // Names repeat freely across objects.
+  CHECK(error(R"({"bidacl_eval": 1, "x": {"a": 1, "b": {"a": 2}, "c": [{"a": 3}, {"a": 4}]}, "dataset": 3})") ==
+        "r.json: \"dataset\" is not a string");
+  for (const char* version : {"18446744073709551617", "1.0", "-1", "true"})
+    CHECK_MESSAGE(error(std::string(R"({"bidacl_eval": )") + version + "}") ==
+                      "r.json: \"bidacl_eval\" is not an integer in 0..2147483647", version);
+  const std::string head = R"({"bidacl_eval": 1, "dataset": "d", "frames_limit": )";
+  CHECK(error(head + "2147483648}") == "r.json: \"frames_limit\" is not an integer in 0..2147483647");
+  for (const char* shard : {"[2, 2]", "[0, 0]", "[-1, 2]", "[0, 4294967297]", "[0.0, 2]", "[0]"})
+    CHECK_MESSAGE(error(head + R"(0, "sequences": 3, "shard": )" + shard + "}") ==
+                      "r.json: \"shard\" must be [k, N] with 0 <= k < N", shard);
+}
+
 TEST_CASE("a network method of bidacl run, with its options, scores what the pipeline predicts") {
   eval::EvalOptions o = methods({"raftstereo"});
   o.context.network.weights.deterministic = true;

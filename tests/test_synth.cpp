@@ -448,6 +448,8 @@ TEST_CASE("the synthetic loader names the file and the problem") {
     CHECK(contains(e, "missing \"fy\""));
     std::ofstream(seq / "camera.json") << "{\"width\": 40, \"height\": 24 \"frames\": 3}";
     CHECK(contains(openError(), "not a JSON object of numbers"));
+    std::ofstream(seq / "camera.json") << "{\"width\": 40, \"width\": 41}";
+    CHECK(contains(openError(), "member \"width\" given twice"));
     std::ofstream(seq / "camera.json") << "{\"width\": 40.5}";
     CHECK(contains(openError(), "\"width\" must be a positive integer"));
     std::ofstream(seq / "camera.json") << camera;

@@ -1,28 +1,31 @@
 #pragma once
+#include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
-#include <utility>
-#include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace bidacl::checkpoint {
 
-// Just enough JSON for safetensors headers: a strict parser (depth-limited, integers
-// exact) and string quoting for the writer.
-struct JsonValue {
-  enum class Kind { Null, Bool, Integer, Real, String, Array, Object };
-  Kind kind = Kind::Null;
-  bool boolean = false;
-  int64_t integer = 0;
-  double real = 0;
-  std::string string;
-  std::vector<JsonValue> array;
-  std::vector<std::pair<std::string, JsonValue>> object;  // in file order
+// JSON documents as nlohmann's ordered_json: objects keep their members in file order (a
+// safetensors header's tensors, a report's metrics).
+using Json = nlohmann::ordered_json;
 
-  const JsonValue* member(const std::string& name) const;
-};
+// nlohmann's parser (RFC 8259, UTF-8 checked) made as strict as our readers need: a
+// member name given twice in one object is refused (a checkpoint must not carry two
+// tensors under one key, nor a report two values for one field), and so is nesting
+// deeper than 32. Throws std::invalid_argument saying what and where.
+Json parseJson(const char* text, size_t length);
 
-// Throws std::invalid_argument saying what and where.
-JsonValue parseJson(const char* text, size_t length);
+// v as an integer in [lo, hi]; nothing when it is another kind of value, a number written
+// with a fraction or exponent, or an integer out of range (nlohmann keeps integers up to
+// 2^64 − 1 exact and turns larger ones into doubles, which this refuses too).
+std::optional<int64_t> jsonInteger(const Json& v, int64_t lo = std::numeric_limits<int64_t>::min(),
+                                   int64_t hi = std::numeric_limits<int64_t>::max());
+
+// s as a JSON string; bytes that are not UTF-8 become U+FFFD (names from file systems).
 std::string jsonQuote(const std::string& s);
 
 }  // namespace bidacl::checkpoint

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 #include "net/checkpoint/error.h"
 #include "net/checkpoint/json.h"
@@ -26,48 +27,47 @@ bool looksLikeSafetensors(const Bytes& b) {
 StateDict readSafetensors(const Bytes& b, const std::string& file) {
   if (!looksLikeSafetensors(b)) throw CheckpointError(file, "not a safetensors file (bad header length), or truncated");
   const uint64_t headerSize = headerLength(b);
-  JsonValue header;
+  Json header;
   try {
     header = parseJson(reinterpret_cast<const char*>(b.data + 8), static_cast<size_t>(headerSize));
   } catch (const std::invalid_argument& e) {
     throw CheckpointError(file, std::string("safetensors header: ") + e.what());
   }
-  if (header.kind != JsonValue::Kind::Object) throw CheckpointError(file, "safetensors header is not a JSON object");
+  if (!header.is_object()) throw CheckpointError(file, "safetensors header is not a JSON object");
   const uint64_t dataStart = 8 + headerSize, dataSize = b.size - dataStart;
   StateDict sd;
   sd.file = file;
   sd.format = "safetensors";
   sd.layout = "bare state dict";
-  for (const auto& [key, info] : header.object) {
+  for (const auto& [key, info] : std::as_const(header).items()) {
     const std::string where = "safetensors entry '" + key + "': ";
     if (key == "__metadata__") {
-      if (info.kind != JsonValue::Kind::Object) throw CheckpointError(file, where + "not an object");
-      for (const auto& [k, v] : info.object) {
-        if (v.kind != JsonValue::Kind::String) throw CheckpointError(file, where + "values must be strings");
-        sd.metadata[k] = v.string;
+      if (!info.is_object()) throw CheckpointError(file, where + "not an object");
+      for (const auto& [k, v] : info.items()) {
+        if (!v.is_string()) throw CheckpointError(file, where + "values must be strings");
+        sd.metadata[k] = v.get<std::string>();
       }
       continue;
     }
-    const JsonValue* dtype = info.member("dtype");
-    const JsonValue* shape = info.member("shape");
-    const JsonValue* offsets = info.member("data_offsets");
-    if (info.kind != JsonValue::Kind::Object || !dtype || !shape || !offsets || dtype->kind != JsonValue::Kind::String ||
-        shape->kind != JsonValue::Kind::Array || offsets->kind != JsonValue::Kind::Array || offsets->array.size() != 2)
+    if (!info.is_object() || !info.contains("dtype") || !info.contains("shape") || !info.contains("data_offsets") ||
+        !info["dtype"].is_string() || !info["shape"].is_array() || !info["data_offsets"].is_array() ||
+        info["data_offsets"].size() != 2)
       throw CheckpointError(file, where + "needs dtype, shape and data_offsets [begin, end]");
     auto storage = std::make_shared<Storage>();
     storage->key = key;
-    if (!dtypeFromSafetensors(dtype->string, storage->dtype))
-      throw CheckpointError(file, where + "unknown dtype '" + dtype->string + "'");
+    const std::string dtype = info["dtype"].get<std::string>();
+    if (!dtypeFromSafetensors(dtype, storage->dtype)) throw CheckpointError(file, where + "unknown dtype '" + dtype + "'");
     Shape dims;
     uint64_t count = 1;
-    for (const auto& d : shape->array) {
-      if (d.kind != JsonValue::Kind::Integer || d.integer < 0) throw CheckpointError(file, where + "bad shape");
-      if (mulOverflows(count, static_cast<uint64_t>(d.integer), count)) throw CheckpointError(file, where + "shape overflows");
-      dims.push_back(d.integer);
+    for (const auto& d : info["shape"]) {
+      const auto n = jsonInteger(d, 0);
+      if (!n) throw CheckpointError(file, where + "bad shape");
+      if (mulOverflows(count, static_cast<uint64_t>(*n), count)) throw CheckpointError(file, where + "shape overflows");
+      dims.push_back(*n);
     }
-    for (const auto& o : offsets->array)
-      if (o.kind != JsonValue::Kind::Integer || o.integer < 0) throw CheckpointError(file, where + "bad data_offsets");
-    const uint64_t begin = static_cast<uint64_t>(offsets->array[0].integer), end = static_cast<uint64_t>(offsets->array[1].integer);
+    const auto first = jsonInteger(info["data_offsets"][0], 0), last = jsonInteger(info["data_offsets"][1], 0);
+    if (!first || !last) throw CheckpointError(file, where + "bad data_offsets");
+    const auto begin = static_cast<uint64_t>(*first), end = static_cast<uint64_t>(*last);
     uint64_t need;
     if (mulOverflows(count, elementSize(storage->dtype), need) || end < begin || end - begin != need)
       throw CheckpointError(file, where + "data_offsets [" + std::to_string(begin) + ", " + std::to_string(end) +
@@ -84,27 +84,22 @@ StateDict readSafetensors(const Bytes& b, const std::string& file) {
 }
 
 void writeSafetensors(const StateDict& sd, const std::string& path) {
-  std::string header = "{";
-  if (!sd.metadata.empty()) {
-    header += "\"__metadata__\":{";
-    bool first = true;
-    for (const auto& [k, v] : sd.metadata) {
-      header += (first ? "" : ",") + jsonQuote(k) + ":" + jsonQuote(v);
-      first = false;
-    }
-    header += "}";
-  }
+  Json entries = Json::object();
+  if (!sd.metadata.empty()) entries["__metadata__"] = sd.metadata;
   uint64_t offset = 0;
   for (const auto& nt : sd.tensors()) {
     const uint64_t bytes = static_cast<uint64_t>(nt.tensor.numel()) * elementSize(nt.tensor.dtype());
-    std::string dims;
-    for (const auto d : nt.tensor.shape()) dims += (dims.empty() ? "" : ",") + std::to_string(d);
-    header += std::string(header.size() > 1 ? "," : "") + jsonQuote(nt.key) + ":{\"dtype\":\"" +
-              safetensorsCode(nt.tensor.dtype()) + "\",\"shape\":[" + dims + "],\"data_offsets\":[" +
-              std::to_string(offset) + "," + std::to_string(offset + bytes) + "]}";
+    entries[nt.key] = {{"dtype", safetensorsCode(nt.tensor.dtype())},
+                       {"shape", nt.tensor.shape()},
+                       {"data_offsets", {offset, offset + bytes}}};
     offset += bytes;
   }
-  header += "}";
+  std::string header;
+  try {
+    header = entries.dump();
+  } catch (const Json::type_error&) {
+    throw std::runtime_error(path + ": a tensor name or metadata string is not UTF-8 text");
+  }
   header.append((8 - header.size() % 8) % 8, ' ');  // keeps the data 8-byte aligned
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");

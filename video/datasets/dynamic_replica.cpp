@@ -13,6 +13,7 @@
 // Disparity = f·B / depth, valid = |d| < 512 and d ≠ 0 (decode.h, Dense).
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -23,7 +24,7 @@
 
 namespace bidacl::datasets::loaders {
 namespace fs = std::filesystem;
-using checkpoint::JsonValue;
+using checkpoint::Json;
 
 namespace {
 
@@ -31,7 +32,7 @@ struct FrameAnnotation {
   int number = 0;
   std::string image, depth, flow, flowMask;
   int height = 0, width = 0;
-  const JsonValue* viewpoint = nullptr;
+  const Json* viewpoint = nullptr;
 };
 
 class Annotations {
@@ -41,35 +42,42 @@ class Annotations {
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
     throw std::runtime_error(file_ + ": " + where + ": " + what);
   }
-  const JsonValue& member(const JsonValue& v, const char* name, const std::string& where) const {
-    const JsonValue* m = v.kind == JsonValue::Kind::Object ? v.member(name) : nullptr;
-    if (!m) fail(where, std::string("missing \"") + name + "\"");
-    return *m;
+  const Json& member(const Json& v, const char* name, const std::string& where) const {
+    if (!v.is_object() || !v.contains(name)) fail(where, std::string("missing \"") + name + "\"");
+    return v.at(name);
   }
-  std::string string(const JsonValue& v, const char* name, const std::string& where) const {
-    const JsonValue& m = member(v, name, where);
-    if (m.kind != JsonValue::Kind::String) fail(where, std::string("\"") + name + "\" is not a string");
-    return m.string;
+  std::string string(const Json& v, const char* name, const std::string& where) const {
+    const Json& m = member(v, name, where);
+    if (!m.is_string()) fail(where, std::string("\"") + name + "\" is not a string");
+    return m.get<std::string>();
   }
-  double number(const JsonValue& v, const std::string& where) const {
-    if (v.kind == JsonValue::Kind::Integer) return static_cast<double>(v.integer);
-    if (v.kind == JsonValue::Kind::Real) return v.real;
-    fail(where, "expected a number");
+  double number(const Json& v, const std::string& where) const {
+    if (!v.is_number()) fail(where, "expected a number");
+    return v.get<double>();
   }
-  std::vector<double> numbers(const JsonValue& v, const char* name, size_t count, const std::string& where) const {
-    const JsonValue& m = member(v, name, where);
-    if (m.kind != JsonValue::Kind::Array || m.array.size() != count)
+  // A frame number or an image size: an integer 0 … 2^31 − 1 (written as an integer).
+  int count(const Json& v, const std::string& where) const {
+    const auto n = checkpoint::jsonInteger(v, 0, std::numeric_limits<int>::max());
+    if (!n) fail(where, "expected an integer from 0 to " + std::to_string(std::numeric_limits<int>::max()));
+    return static_cast<int>(*n);
+  }
+  const Json& list(const Json& v, const char* name, size_t count, const std::string& where) const {
+    const Json& m = member(v, name, where);
+    if (!m.is_array() || m.size() != count)
       fail(where, std::string("\"") + name + "\" must be a list of " + std::to_string(count) + " numbers");
+    return m;
+  }
+  std::vector<double> numbers(const Json& v, const char* name, size_t count, const std::string& where) const {
     std::vector<double> out;
-    for (const auto& x : m.array) out.push_back(number(x, where + "." + name));
+    for (const auto& x : list(v, name, count, where)) out.push_back(number(x, where + "." + name));
     return out;
   }
   // An optional path annotation: absent/null, a string, or an object with "path".
-  std::string optionalPath(const JsonValue& v, const char* name, const std::string& where) const {
-    const JsonValue* m = v.member(name);
-    if (!m || m->kind == JsonValue::Kind::Null) return "";
-    if (m->kind == JsonValue::Kind::String) return m->string;
-    return string(*m, "path", where + "." + name);
+  std::string optionalPath(const Json& v, const char* name, const std::string& where) const {
+    if (!v.contains(name) || v.at(name).is_null()) return "";
+    const Json& m = v.at(name);
+    if (m.is_string()) return m.get<std::string>();
+    return string(m, "path", where + "." + name);
   }
   const std::string& file() const { return file_; }
 
@@ -78,10 +86,10 @@ class Annotations {
 };
 
 // In float32, as PyTorch computes it.
-float fxPixels(const Annotations& a, const JsonValue& viewpoint, int height, int width, const std::string& where) {
+float fxPixels(const Annotations& a, const Json& viewpoint, int height, int width, const std::string& where) {
   const auto focal = static_cast<float>(a.numbers(viewpoint, "focal_length", 2, where)[0]);
-  const JsonValue* format = viewpoint.member("intrinsics_format");
-  const std::string f = format && format->kind == JsonValue::Kind::String ? format->string : "ndc_norm_image_bounds";
+  const Json* format = viewpoint.contains("intrinsics_format") ? &viewpoint.at("intrinsics_format") : nullptr;
+  const std::string f = format && format->is_string() ? format->get<std::string>() : "ndc_norm_image_bounds";
   if (f == "ndc_norm_image_bounds") return focal * (static_cast<float>(width) / 2.f);
   if (f == "ndc_isotropic") return focal * (static_cast<float>(std::min(width, height)) / 2.f);
   a.fail(where, "unknown intrinsics_format '" + f + "'");
@@ -125,30 +133,30 @@ Sequences dynamicReplica(const std::string& root, const DatasetOptions& options,
   const Annotations a((split / name).string());
   requireFile(a.file(), "Dynamic Replica annotations: ROOT/" + options.split + "/" + name);
   const std::string text = io::readGzip(a.file());
-  JsonValue doc;
+  Json doc;
   try {
     doc = checkpoint::parseJson(text.data(), text.size());
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(a.file() + ": " + e.what());
   }
-  if (doc.kind != JsonValue::Kind::Array) a.fail("top level", "expected a list of frame annotations");
+  if (!doc.is_array()) a.fail("top level", "expected a list of frame annotations");
 
   // sequence → view → frames, sequences in order of first appearance (the release's).
   std::vector<std::string> order;
   std::map<std::string, std::map<std::string, std::vector<FrameAnnotation>>> frames;
-  for (size_t i = 0; i < doc.array.size(); ++i) {
-    const JsonValue& f = doc.array[i];
+  for (size_t i = 0; i < doc.size(); ++i) {
+    const Json& f = doc.at(i);
     const std::string where = "annotation " + std::to_string(i);
     const std::string seq = a.string(f, "sequence_name", where);
     const std::string view = a.string(f, "camera_name", where);
     if (view != "left" && view != "right") a.fail(where, "camera_name is '" + view + "', expected left or right");
     FrameAnnotation fa;
-    fa.number = static_cast<int>(a.number(a.member(f, "frame_number", where), where + ".frame_number"));
-    const JsonValue& image = a.member(f, "image", where);
+    fa.number = a.count(a.member(f, "frame_number", where), where + ".frame_number");
+    const Json& image = a.member(f, "image", where);
     fa.image = (split / a.string(image, "path", where + ".image")).string();
-    const auto size = a.numbers(image, "size", 2, where + ".image");
-    fa.height = static_cast<int>(size[0]);
-    fa.width = static_cast<int>(size[1]);
+    const Json& size = a.list(image, "size", 2, where + ".image");
+    fa.height = a.count(size[0], where + ".image.size");
+    fa.width = a.count(size[1], where + ".image.size");
     const std::string depth = a.optionalPath(f, "depth", where);
     if (!depth.empty()) fa.depth = (split / depth).string();
     const std::string flow = a.optionalPath(f, "flow_forward", where);

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "net/checkpoint/json.h"
 #include "video/io/flo.h"
 #include "video/io/frame_list.h"
 #include "video/io/image.h"
@@ -33,52 +34,18 @@ std::string readText(const std::string& path) {
 // camera.json is one flat object of numbers; anything else is an error here.
 std::map<std::string, double> readNumberObject(const std::string& path) {
   const std::string text = readText(path);
-  size_t i = 0;
-  auto fail = [&](const std::string& what) -> void {
-    throw std::runtime_error(path + ": not a JSON object of numbers: " + what + " at character " + std::to_string(i + 1));
-  };
-  auto skip = [&] {
-    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-  };
-  auto expect = [&](char c) {
-    skip();
-    if (i >= text.size() || text[i] != c) fail(std::string("expected '") + c + "'");
-    ++i;
-  };
-  std::map<std::string, double> values;
-  expect('{');
-  skip();
-  if (i < text.size() && text[i] == '}') {
-    ++i;
-  } else {
-    for (;;) {
-      expect('"');
-      const size_t end = text.find('"', i);
-      if (end == std::string::npos) fail("unterminated key");
-      const std::string key = text.substr(i, end - i);
-      if (key.find('\\') != std::string::npos) fail("escaped key");
-      i = end + 1;
-      expect(':');
-      skip();
-      const char* begin = text.c_str() + i;
-      char* stop = nullptr;
-      const double v = std::strtod(begin, &stop);
-      if (stop == begin || !std::isfinite(v) || (*begin != '-' && !std::isdigit(static_cast<unsigned char>(*begin))))
-        fail("the value of \"" + key + "\" is not a number");
-      if (values.count(key)) fail("\"" + key + "\" appears twice");
-      values[key] = v;
-      i += static_cast<size_t>(stop - begin);
-      skip();
-      if (i < text.size() && text[i] == ',') {
-        ++i;
-        continue;
-      }
-      expect('}');
-      break;
-    }
+  checkpoint::Json doc;
+  try {
+    doc = checkpoint::parseJson(text.data(), text.size());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": not a JSON object of numbers: " + e.what());
   }
-  skip();
-  if (i != text.size()) fail("text after the object");
+  if (!doc.is_object()) throw std::runtime_error(path + ": not a JSON object of numbers");
+  std::map<std::string, double> values;
+  for (const auto& [key, v] : doc.items()) {
+    if (!v.is_number()) throw std::runtime_error(path + ": the value of \"" + key + "\" is not a number");
+    values[key] = v.get<double>();
+  }
   return values;
 }
 

@@ -14,10 +14,11 @@
 namespace bidacl::eval {
 namespace {
 
+using checkpoint::Json;
 using checkpoint::jsonQuote;
-using checkpoint::JsonValue;
 
 constexpr int kFormatVersion = 1;
+constexpr int64_t kIntMax = std::numeric_limits<int>::max();
 
 std::string jsonNumber(double v) { return std::isfinite(v) ? metrics::exactNumber(v) : std::string("null"); }
 
@@ -47,34 +48,34 @@ class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
   [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(file_ + ": " + what); }
-  const JsonValue& member(const JsonValue& v, const char* name) const {
-    const JsonValue* m = v.kind == JsonValue::Kind::Object ? v.member(name) : nullptr;
-    if (!m) fail(std::string("missing \"") + name + "\"");
-    return *m;
+  const Json& member(const Json& v, const char* name) const {
+    if (!v.is_object() || !v.contains(name)) fail(std::string("missing \"") + name + "\"");
+    return v.at(name);
   }
-  int64_t integer(const JsonValue& v, const char* name) const {
-    const JsonValue& m = member(v, name);
-    if (m.kind != JsonValue::Kind::Integer) fail(std::string("\"") + name + "\" is not an integer");
-    return m.integer;
+  // An integer member in [lo, hi] (the range the field's type and meaning allow).
+  int64_t integer(const Json& v, const char* name, int64_t lo, int64_t hi) const {
+    const auto i = checkpoint::jsonInteger(member(v, name), lo, hi);
+    if (!i)
+      fail(std::string("\"") + name + "\" is not an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return *i;
   }
-  std::string string(const JsonValue& v, const char* name) const {
-    const JsonValue& m = member(v, name);
-    if (m.kind != JsonValue::Kind::String) fail(std::string("\"") + name + "\" is not a string");
-    return m.string;
+  std::string string(const Json& v, const char* name) const {
+    const Json& m = member(v, name);
+    if (!m.is_string()) fail(std::string("\"") + name + "\" is not a string");
+    return m.get<std::string>();
   }
-  const std::vector<JsonValue>& array(const JsonValue& v, const char* name) const {
-    const JsonValue& m = member(v, name);
-    if (m.kind != JsonValue::Kind::Array) fail(std::string("\"") + name + "\" is not a list");
-    return m.array;
+  const Json& array(const Json& v, const char* name) const {
+    const Json& m = member(v, name);
+    if (!m.is_array()) fail(std::string("\"") + name + "\" is not a list");
+    return m;
   }
-  metrics::MetricSet metricSet(const JsonValue& v) const {
-    const JsonValue& m = member(v, "metrics");
-    if (m.kind != JsonValue::Kind::Object) fail("\"metrics\" is not an object");
+  metrics::MetricSet metricSet(const Json& v) const {
+    const Json& m = member(v, "metrics");
+    if (!m.is_object()) fail("\"metrics\" is not an object");
     metrics::MetricSet out;
-    for (const auto& [name, value] : m.object) {
-      if (value.kind == JsonValue::Kind::Null) out.set(name, std::numeric_limits<double>::quiet_NaN());
-      else if (value.kind == JsonValue::Kind::Integer) out.set(name, static_cast<double>(value.integer));
-      else if (value.kind == JsonValue::Kind::Real) out.set(name, value.real);
+    for (const auto& [name, value] : m.items()) {
+      if (value.is_null()) out.set(name, std::numeric_limits<double>::quiet_NaN());
+      else if (value.is_number()) out.set(name, value.get<double>());
       else fail("metric \"" + name + "\" is not a number");
     }
     return out;
@@ -159,43 +160,43 @@ std::string formatJson(const EvalReport& report) {
 
 EvalReport parseReport(const std::string& text, const std::string& file) {
   const Reader r(file);
-  JsonValue doc;
+  Json doc;
   try {
     doc = checkpoint::parseJson(text.data(), text.size());
   } catch (const std::invalid_argument& e) {
     r.fail(e.what());
   }
-  if (doc.kind != JsonValue::Kind::Object || !doc.member("bidacl_eval")) r.fail("not a bidacl eval report");
-  if (r.integer(doc, "bidacl_eval") != kFormatVersion)
-    r.fail("report format " + std::to_string(r.integer(doc, "bidacl_eval")) + ", this bidacl reads " +
-           std::to_string(kFormatVersion));
+  if (!doc.is_object() || !doc.contains("bidacl_eval")) r.fail("not a bidacl eval report");
+  const int64_t version = r.integer(doc, "bidacl_eval", 0, kIntMax);
+  if (version != kFormatVersion)
+    r.fail("report format " + std::to_string(version) + ", this bidacl reads " + std::to_string(kFormatVersion));
   EvalReport report;
   EvalSetup& s = report.setup;
   s.dataset = r.string(doc, "dataset");
-  s.framesLimit = static_cast<int>(r.integer(doc, "frames_limit"));
-  s.sequences = static_cast<int>(r.integer(doc, "sequences"));
-  const auto& shard = r.array(doc, "shard");
-  if (shard.size() != 2 || shard[0].kind != JsonValue::Kind::Integer || shard[1].kind != JsonValue::Kind::Integer ||
-      shard[1].integer < 1 || shard[0].integer < 0 || shard[0].integer >= shard[1].integer)
-    r.fail("\"shard\" must be [k, N] with 0 <= k < N");
-  s.shard = {static_cast<int>(shard[0].integer), static_cast<int>(shard[1].integer)};
+  s.framesLimit = static_cast<int>(r.integer(doc, "frames_limit", 0, kIntMax));
+  s.sequences = static_cast<int>(r.integer(doc, "sequences", 0, kIntMax));
+  const Json& shard = r.array(doc, "shard");
+  const auto count = shard.size() == 2 ? checkpoint::jsonInteger(shard[1], 1, kIntMax) : std::nullopt;
+  const auto index = count ? checkpoint::jsonInteger(shard[0], 0, *count - 1) : std::nullopt;
+  if (!index) r.fail("\"shard\" must be [k, N] with 0 <= k < N");
+  s.shard = {static_cast<int>(*index), static_cast<int>(*count)};
   const std::string flow = r.string(doc, "metric_flow");
   if (flow != "gt" && flow != "dis" && flow != "raft") r.fail("unknown metric_flow '" + flow + "'");
   s.flow = flow == "gt" ? MetricFlow::GroundTruth : flow == "raft" ? MetricFlow::Raft : MetricFlow::Dis;
   for (const auto& m : r.array(doc, "methods")) {
-    if (m.kind != JsonValue::Kind::String) r.fail("\"methods\" must be a list of names");
-    s.methods.push_back(m.string);
+    if (!m.is_string()) r.fail("\"methods\" must be a list of names");
+    s.methods.push_back(m.get<std::string>());
   }
   for (const auto& row : r.array(doc, "results")) {
     EvalRow e;
     e.method = r.string(row, "method");
     if (std::find(s.methods.begin(), s.methods.end(), e.method) == s.methods.end())
       r.fail("a result of method '" + e.method + "', which \"methods\" does not list");
-    e.index = static_cast<int>(r.integer(row, "index"));
+    e.index = static_cast<int>(r.integer(row, "index", 0, kIntMax));
     if (e.index < 0 || e.index >= s.sequences || !s.shard.takes(e.index))
       r.fail("sequence index " + std::to_string(e.index) + " does not belong to shard " + std::to_string(s.shard.index) + "/" +
              std::to_string(s.shard.count) + " of " + std::to_string(s.sequences) + " sequences");
-    e.result = {r.string(row, "sequence"), r.metricSet(row), r.integer(row, "frames")};
+    e.result = {r.string(row, "sequence"), r.metricSet(row), r.integer(row, "frames", 0, kIntMax)};
     report.rows.push_back(std::move(e));
   }
   return report;

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "net/checkpoint/json.h"
+
 namespace bidacl::metrics {
 namespace {
 
@@ -22,21 +24,6 @@ size_t displayWidth(const std::string& s) {
 std::string padLeft(const std::string& s, size_t width) {
   const size_t w = displayWidth(s);
   return std::string(width > w ? width - w : 0, ' ') + s;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
 }
 
 }  // namespace
@@ -109,10 +96,10 @@ std::string formatJson(const std::vector<SequenceResult>& rows, const std::vecto
   out << "[\n";
   for (size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
-    out << "  {\"sequence\": " << jsonString(r.name) << ", \"frames\": " << r.frames << ", \"metrics\": {";
+    out << "  {\"sequence\": " << checkpoint::jsonQuote(r.name) << ", \"frames\": " << r.frames << ", \"metrics\": {";
     for (size_t j = 0; j < columns.size(); ++j) {
       const double v = r.metrics.at(columns[j].key);
-      out << (j ? ", " : "") << jsonString(columns[j].key) << ": "
+      out << (j ? ", " : "") << checkpoint::jsonQuote(columns[j].key) << ": "
           << (std::isfinite(v) ? exactNumber(v) : std::string("null"));
     }
     out << "}}" << (i + 1 < rows.size() ? "," : "") << '\n';
