@@ -7,6 +7,32 @@
 using namespace bidacl;
 using ops::CorrWindow;
 
+namespace {
+
+// What every lookup refuses, given a pyramid it accepts `flow` and `out` for: flows of
+// other queries, an out of another channel count, an empty pyramid.
+template <class Pyramid, class Lookup>
+void checkLookupRefusals(Lookup lookup, const Pyramid& pyramid, const ocl::Tensor& flow, const ocl::Tensor& out,
+                         const std::vector<ocl::Shape>& badFlows, const ocl::Shape& badOut, const std::string& source,
+                         const std::string& empty) {
+  auto& rt = test::runtime();
+  auto& q = rt.queue(0);
+  CHECK_NOTHROW(lookup(q, pyramid, flow, out));
+  for (const auto& shape : badFlows)
+    CHECK_THROWS_WITH_AS(lookup(q, pyramid, ocl::Tensor(rt, shape), out),
+                         doctest::Contains(("does not match " + source).c_str()), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(lookup(q, pyramid, flow, ocl::Tensor(rt, badOut)),
+                       doctest::Contains((std::to_string(out.dim(1)) + " channels").c_str()), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(lookup(q, Pyramid{}, flow, out), doctest::Contains(empty.c_str()), std::invalid_argument);
+  q.finish();
+}
+
+// The lookups as callables (corrLookup has an overload per pyramid kind).
+const auto corrLookup = [](auto&&... args) { return ops::corrLookup(args...); };
+const auto rowLookup = [](auto&&... args) { return ops::rowLookup(args...); };
+
+}  // namespace
+
 TEST_CASE("local correlation rejects mismatched shapes") {
   auto& rt = test::runtime();
   auto& q = rt.queue(0);
@@ -43,16 +69,8 @@ TEST_CASE("all-pairs pyramid and lookup reject bad shapes") {
   const auto pyr = ops::allPairsPyramid(q, f1, f2, 4);
   REQUIRE(pyr.levels.size() == 4);
   CHECK(pyr.levels[3].shape() == ocl::Shape{1, 54, 1, 2});
-  ocl::Tensor flow(rt, {1, 2, 6, 9}), out(rt, {1, 324, 6, 9});
-  CHECK_NOTHROW(ops::corrLookup(q, pyr, flow, out));
-  CHECK_THROWS_WITH_AS(ops::corrLookup(q, pyr, ocl::Tensor(rt, {1, 2, 6, 8}), out),
-                       doctest::Contains("does not match the pyramid"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(ops::corrLookup(q, pyr, ocl::Tensor(rt, {1, 1, 6, 9}), out),
-                       doctest::Contains("does not match the pyramid"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(ops::corrLookup(q, pyr, flow, ocl::Tensor(rt, {1, 81, 6, 9})), doctest::Contains("324 channels"),
-                       std::invalid_argument);
-  CHECK_THROWS_WITH_AS(ops::corrLookup(q, ops::CorrPyramid{}, flow, out), doctest::Contains("empty pyramid"),
-                       std::invalid_argument);
+  checkLookupRefusals(corrLookup, pyr, ocl::Tensor(rt, {1, 2, 6, 9}), ocl::Tensor(rt, {1, 324, 6, 9}),
+                      {{1, 2, 6, 8}, {1, 1, 6, 9}, {2, 2, 6, 9}}, {1, 81, 6, 9}, "the pyramid's", "empty pyramid");
 }
 
 TEST_CASE("row pyramid and lookup reject bad shapes") {
@@ -66,13 +84,10 @@ TEST_CASE("row pyramid and lookup reject bad shapes") {
   const auto pyr = ops::rowPyramid(q, l, r, 4);
   REQUIRE(pyr.levels.size() == 4);
   CHECK(pyr.levels[3].shape() == ocl::Shape{2, 3, 10, 1});
-  ocl::Tensor flow(rt, {2, 1, 3, 10}), out(rt, {2, 36, 3, 10});
-  CHECK_NOTHROW(ops::rowLookup(q, pyr, flow, out));
-  CHECK_THROWS_WITH_AS(ops::rowLookup(q, pyr, ocl::Tensor(rt, {2, 3, 3, 10}), out),
-                       doctest::Contains("does not match the pyramid"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(ops::rowLookup(q, pyr, flow, ocl::Tensor(rt, {2, 36, 3, 9})), doctest::Contains("36 channels"),
-                       std::invalid_argument);
-  q.finish();
+  // A disparity (1 channel) serves as well as a flow (2).
+  CHECK_NOTHROW(ops::rowLookup(q, pyr, ocl::Tensor(rt, {2, 2, 3, 10}), ocl::Tensor(rt, {2, 36, 3, 10})));
+  checkLookupRefusals(rowLookup, pyr, ocl::Tensor(rt, {2, 1, 3, 10}), ocl::Tensor(rt, {2, 36, 3, 10}),
+                      {{2, 3, 3, 10}, {2, 1, 3, 9}, {1, 1, 3, 10}}, {2, 36, 3, 9}, "the pyramid's", "empty pyramid");
 }
 
 TEST_CASE("volume-free features and lookup reject bad shapes") {
@@ -87,13 +102,6 @@ TEST_CASE("volume-free features and lookup reject bad shapes") {
   REQUIRE(features.f2.size() == 4);
   CHECK(features.f1.shape() == ocl::Shape{1, 6, 9, 8});
   CHECK(features.f2[3].shape() == ocl::Shape{1, 1, 2, 8});
-  ocl::Tensor flow(rt, {1, 2, 6, 9}), out(rt, {1, 324, 6, 9});
-  CHECK_NOTHROW(ops::corrLookup(q, features, flow, out));
-  CHECK_THROWS_WITH_AS(ops::corrLookup(q, features, ocl::Tensor(rt, {1, 2, 5, 9}), out),
-                       doctest::Contains("does not match the features"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(ops::corrLookup(q, features, flow, ocl::Tensor(rt, {1, 323, 6, 9})),
-                       doctest::Contains("324 channels"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(ops::corrLookup(q, ops::CorrFeatures{}, flow, out), doctest::Contains("empty feature pyramid"),
-                       std::invalid_argument);
-  q.finish();
+  checkLookupRefusals(corrLookup, features, ocl::Tensor(rt, {1, 2, 6, 9}), ocl::Tensor(rt, {1, 324, 6, 9}),
+                      {{1, 2, 5, 9}, {1, 1, 6, 9}}, {1, 323, 6, 9}, "the features'", "empty feature pyramid");
 }

@@ -72,6 +72,31 @@ struct Operand {
                   cl_int(oh), cl_int(ow), cl_int(kh));
 }
 
+// The checks every lookup makes: flow shaped as the pyramid's queries (queries.c = 1: the
+// lookup reads channel 0 only and takes a disparity as well as a flow), out with
+// `channels` channels and flow's batch and size. `source` names the pyramid.
+Dims4 checkLookup(const char* op, const Tensor& flow, const Tensor& out, const Dims4& queries, int channels,
+                  const char* source) {
+  const Dims4 f = dims4(op, flow, "flow"), o = dims4(op, out, "out");
+  const std::string c = queries.c == 1 ? "1|2" : "2";
+  require(f.n == queries.n && (f.c == 2 || f.c == queries.c) && f.h == queries.h && f.w == queries.w, op,
+          "flow " + ocl::shapeString(flow.shape()) + " does not match " + source + " queries (" +
+              std::to_string(queries.n) + "," + c + "," + std::to_string(queries.h) + "," + std::to_string(queries.w) + ")");
+  require(o.n == f.n && o.c == channels && o.h == f.h && o.w == f.w, op,
+          "out " + ocl::shapeString(out.shape()) + " must have " + std::to_string(channels) +
+              " channels and flow's batch and size");
+  requireNoOverlap(op, flow, out, "flow");
+  return f;
+}
+
+// One launch per pyramid level; the first waits for `wait`, the launch API orders the rest.
+template <class Launch>
+::cl::Event eachLevel(int levels, const Events& wait, Launch launch) {
+  ::cl::Event e;
+  for (int i = 0; i < levels; ++i) e = launch(i, i == 0 ? wait : Events{});
+  return e;
+}
+
 }  // namespace
 
 ::cl::Event localCorrelation(Queue& q, const Tensor& left, const Tensor& right, const Tensor& out, CorrWindow window,
@@ -128,25 +153,15 @@ CorrPyramid allPairsPyramid(Queue& q, const Tensor& f1, const Tensor& f2, int le
                        const Events& wait) {
   const char* op = "corrLookup";
   require(!pyramid.levels.empty(), op, "empty pyramid");
-  const Dims4 f = dims4(op, flow, "flow"), o = dims4(op, out, "out");
   const int levels = static_cast<int>(pyramid.levels.size());
-  const Tensor& l0 = pyramid.levels[0];
-  require(f.n == l0.dim(0) && f.c == 2 && f.h == pyramid.h1 && f.w == pyramid.w1, op,
-          "flow " + ocl::shapeString(flow.shape()) + " does not match the pyramid's queries (" +
-              std::to_string(l0.dim(0)) + ",2," + std::to_string(pyramid.h1) + "," + std::to_string(pyramid.w1) + ")");
-  require(o.n == f.n && o.c == kTaps * kTaps * levels && o.h == f.h && o.w == f.w, op,
-          "out " + ocl::shapeString(out.shape()) + " must have " + std::to_string(kTaps * kTaps * levels) +
-              " channels and flow's batch and size");
-  requireNoOverlap(op, flow, out, "flow");
+  const Dims4 queries{asInt(pyramid.levels[0].dim(0), op), 2, pyramid.h1, pyramid.w1};
+  const Dims4 f = checkLookup(op, flow, out, queries, kTaps * kTaps * levels, "the pyramid's");
   auto k = q.runtime->kernel("correlation", "corr_lookup", kOptions);
-  ::cl::Event e;
-  for (int i = 0; i < levels; ++i) {
+  return eachLevel(levels, wait, [&](int i, const Events& w) {
     const Tensor& v = pyramid.levels[i];
-    e = k.launch(q, ocl::Range(f.w, f.h, f.n), ocl::Range(rowLocal(f.w), 1, 1), i == 0 ? wait : Events{}, v, flow,
-                 strideArg(flow, op), out, strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(v.dim(2), op),
-                 asInt(v.dim(3), op), cl_int(i));
-  }
-  return e;
+    return k.launch(q, ocl::Range(f.w, f.h, f.n), ocl::Range(rowLocal(f.w), 1, 1), w, v, flow, strideArg(flow, op), out,
+                    strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(v.dim(2), op), asInt(v.dim(3), op), cl_int(i));
+  });
 }
 
 CorrFeatures corrFeatures(Queue& q, const Tensor& f1, const Tensor& f2, int levels, const Events& wait) {
@@ -182,25 +197,17 @@ CorrFeatures corrFeatures(Queue& q, const Tensor& f1, const Tensor& f2, int leve
                        const Events& wait) {
   const char* op = "corrLookup";
   require(!features.f2.empty(), op, "empty feature pyramid");
-  const Dims4 f = dims4(op, flow, "flow"), o = dims4(op, out, "out");
   const Tensor& f1 = features.f1;
   const int levels = static_cast<int>(features.f2.size());
-  require(f.n == f1.dim(0) && f.c == 2 && f.h == f1.dim(1) && f.w == f1.dim(2), op,
-          "flow " + ocl::shapeString(flow.shape()) + " does not match the features' queries (" +
-              std::to_string(f1.dim(0)) + ",2," + std::to_string(f1.dim(1)) + "," + std::to_string(f1.dim(2)) + ")");
-  require(o.n == f.n && o.c == kTaps * kTaps * levels && o.h == f.h && o.w == f.w, op,
-          "out " + ocl::shapeString(out.shape()) + " must have " + std::to_string(kTaps * kTaps * levels) +
-              " channels and flow's batch and size");
-  requireNoOverlap(op, flow, out, "flow");
+  const Dims4 queries{asInt(f1.dim(0), op), 2, asInt(f1.dim(1), op), asInt(f1.dim(2), op)};
+  const Dims4 f = checkLookup(op, flow, out, queries, kTaps * kTaps * levels, "the features'");
   auto k = q.runtime->kernel("correlation", "corr_lookup_features", kOptions);
-  ::cl::Event e;
-  for (int i = 0; i < levels; ++i) {
+  return eachLevel(levels, wait, [&](int i, const Events& w) {
     const Tensor& f2 = features.f2[i];
-    e = k.launch(q, ocl::Range(f.w, f.h, f.n), ocl::Range(std::min(f.w, 8), 1, 1), i == 0 ? wait : Events{}, f1, f2,
-                 flow, strideArg(flow, op), out, strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(f2.dim(1), op),
-                 asInt(f2.dim(2), op), asInt(f1.dim(3), op), cl_int(i), cl_float(features.scale));
-  }
-  return e;
+    return k.launch(q, ocl::Range(f.w, f.h, f.n), ocl::Range(std::min(f.w, 8), 1, 1), w, f1, f2, flow,
+                    strideArg(flow, op), out, strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(f2.dim(1), op),
+                    asInt(f2.dim(2), op), asInt(f1.dim(3), op), cl_int(i), cl_float(features.scale));
+  });
 }
 
 RowCorrPyramid rowPyramid(Queue& q, const Tensor& left, const Tensor& right, int levels, const Events& wait,
@@ -230,25 +237,16 @@ RowCorrPyramid rowPyramid(Queue& q, const Tensor& left, const Tensor& right, int
                       const Events& wait) {
   const char* op = "rowLookup";
   require(!pyramid.levels.empty(), op, "empty pyramid");
-  const Dims4 f = dims4(op, flow, "flow"), o = dims4(op, out, "out");
   const int levels = static_cast<int>(pyramid.levels.size());
   const Tensor& l0 = pyramid.levels[0];
-  require(f.n == l0.dim(0) && (f.c == 1 || f.c == 2) && f.h == l0.dim(1) && f.w == l0.dim(2), op,
-          "flow " + ocl::shapeString(flow.shape()) + " does not match the pyramid's queries (" +
-              std::to_string(l0.dim(0)) + ",1|2," + std::to_string(l0.dim(1)) + "," + std::to_string(l0.dim(2)) + ")");
-  require(o.n == f.n && o.c == kTaps * levels && o.h == f.h && o.w == f.w, op,
-          "out " + ocl::shapeString(out.shape()) + " must have " + std::to_string(kTaps * levels) +
-              " channels and flow's batch and size");
-  requireNoOverlap(op, flow, out, "flow");
+  const Dims4 queries{asInt(l0.dim(0), op), 1, asInt(l0.dim(1), op), asInt(l0.dim(2), op)};
+  const Dims4 f = checkLookup(op, flow, out, queries, kTaps * levels, "the pyramid's");
   auto k = q.runtime->kernel("correlation", "row_lookup", kOptions);
-  ::cl::Event e;
-  for (int i = 0; i < levels; ++i) {
+  return eachLevel(levels, wait, [&](int i, const Events& w) {
     const Tensor& v = pyramid.levels[i];
-    e = k.launch(q, ocl::Range(f.w, f.h, f.n), ocl::Range(rowLocal(f.w), 1, 1), i == 0 ? wait : Events{}, v, flow,
-                 strideArg(flow, op), out, strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(v.dim(3), op),
-                 cl_int(i));
-  }
-  return e;
+    return k.launch(q, ocl::Range(f.w, f.h, f.n), ocl::Range(rowLocal(f.w), 1, 1), w, v, flow, strideArg(flow, op), out,
+                    strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(v.dim(3), op), cl_int(i));
+  });
 }
 
 }  // namespace bidacl::ops

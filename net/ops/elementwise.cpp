@@ -26,6 +26,16 @@ Grid grid(const char* op, std::initializer_list<const Tensor*> ts) {
   if (flat) return {true, asInt(t.count(), op), 1};
   return {false, asInt(t.itemCount(), op), static_cast<size_t>(t.dim(0))};
 }
+
+// A kernel of elementwise.cl over three tensors of one shape, passed in argument order.
+::cl::Event mapThree(Queue& q, const char* op, const char* kernel, const Tensor& a, const Tensor& b, const Tensor& c,
+                     const Events& wait) {
+  requireSameShape(op, a, b);
+  requireSameShape(op, a, c);
+  const Grid g = grid(op, {&a, &b, &c});
+  auto k = q.runtime->kernel("elementwise", kernel);
+  return k.launch(q, g.range(), ocl::Range(kLocal, 1), wait, a, g.stride(a), b, g.stride(b), c, g.stride(c), g.item);
+}
 }  // namespace
 
 ::cl::Event axpby(Queue& q, const Tensor& a, const Tensor& b, const Tensor& out, float alpha, float beta,
@@ -48,21 +58,11 @@ Grid grid(const char* op, std::initializer_list<const Tensor*> ts) {
 }
 
 ::cl::Event mul(Queue& q, const Tensor& a, const Tensor& b, const Tensor& out, const Events& wait) {
-  requireSameShape("mul", a, b);
-  requireSameShape("mul", a, out);
-  const Grid g = grid("mul", {&a, &b, &out});
-  auto k = q.runtime->kernel("elementwise", "mul");
-  return k.launch(q, g.range(), ocl::Range(kLocal, 1), wait, a, g.stride(a), b, g.stride(b), out, g.stride(out),
-                  g.item);
+  return mapThree(q, "mul", "mul", a, b, out, wait);
 }
 
 ::cl::Event gruCombine(Queue& q, const Tensor& h, const Tensor& z, const Tensor& qv, const Events& wait) {
-  requireSameShape("gruCombine", h, z);
-  requireSameShape("gruCombine", h, qv);
-  const Grid g = grid("gruCombine", {&h, &z, &qv});
-  auto k = q.runtime->kernel("elementwise", "gru_combine");
-  return k.launch(q, g.range(), ocl::Range(kLocal, 1), wait, h, g.stride(h), z, g.stride(z), qv, g.stride(qv),
-                  g.item);
+  return mapThree(q, "gruCombine", "gru_combine", h, z, qv, wait);
 }
 
 ::cl::Event fill(Queue& q, const Tensor& out, float value, const Events& wait) {
