@@ -10,7 +10,7 @@
 
 namespace bidacl::datasets {
 namespace {
-using checkpoint::JsonValue;
+using checkpoint::Json;
 
 class Reader {
  public:
@@ -19,63 +19,60 @@ class Reader {
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
     throw std::runtime_error(file_ + ": " + where + ": " + what);
   }
-  const JsonValue& member(const JsonValue& v, const char* name, const std::string& where) const {
-    const JsonValue* m = v.kind == JsonValue::Kind::Object ? v.member(name) : nullptr;
-    if (!m) fail(where, std::string("missing \"") + name + "\"");
-    return *m;
+  const Json& member(const Json& v, const char* name, const std::string& where) const {
+    if (!v.is_object() || !v.contains(name)) fail(where, std::string("missing \"") + name + "\"");
+    return v.at(name);
   }
-  std::string string(const JsonValue& v, const char* name, const std::string& where) const {
-    const JsonValue& m = member(v, name, where);
-    if (m.kind != JsonValue::Kind::String) fail(where, std::string("\"") + name + "\" is not a string");
-    return m.string;
+  std::string string(const Json& v, const char* name, const std::string& where) const {
+    const Json& m = member(v, name, where);
+    if (!m.is_string()) fail(where, std::string("\"") + name + "\" is not a string");
+    return m.get<std::string>();
   }
-  double number(const JsonValue& v, const std::string& where) const {
-    double x = 0;
-    if (v.kind == JsonValue::Kind::Integer) x = static_cast<double>(v.integer);
-    else if (v.kind == JsonValue::Kind::Real) x = v.real;
-    else fail(where, "expected a number");
+  double number(const Json& v, const std::string& where) const {
+    if (!v.is_number()) fail(where, "expected a number");
+    const double x = v.get<double>();
     if (!std::isfinite(x)) fail(where, "expected a finite number");
     return x;
   }
   // A whole number in [low, high], so that the conversion to int is defined.
-  int integer(const JsonValue& v, double low, double high, const std::string& where) const {
+  int integer(const Json& v, double low, double high, const std::string& where) const {
     const double x = number(v, where);
     if (x != std::floor(x) || x < low || x > high)
       fail(where, "expected a whole number in [" + std::to_string(static_cast<long>(low)) + ", " +
                       std::to_string(static_cast<long>(high)) + "], got " + std::to_string(x));
     return static_cast<int>(x);
   }
-  std::vector<double> numbers(const JsonValue& v, const char* name, size_t count, const std::string& where) const {
-    const JsonValue& m = member(v, name, where);
-    if (m.kind != JsonValue::Kind::Array || m.array.size() != count)
+  std::vector<double> numbers(const Json& v, const char* name, size_t count, const std::string& where) const {
+    const Json& m = member(v, name, where);
+    if (!m.is_array() || m.size() != count)
       fail(where, std::string("\"") + name + "\" must be a list of " + std::to_string(count) + " numbers");
     std::vector<double> out;
-    for (const auto& x : m.array) out.push_back(number(x, where + "." + name));
+    for (const auto& x : m) out.push_back(number(x, where + "." + name));
     return out;
   }
   // An optional path annotation: absent/null, a string, or an object with "path".
-  std::string optionalPath(const JsonValue& v, const char* name, const std::string& where) const {
-    const JsonValue* m = v.member(name);
-    if (!m || m->kind == JsonValue::Kind::Null) return "";
-    if (m->kind == JsonValue::Kind::String) return m->string;
-    return string(*m, "path", where + "." + name);
+  std::string optionalPath(const Json& v, const char* name, const std::string& where) const {
+    if (!v.contains(name) || v.at(name).is_null()) return "";
+    const Json& m = v.at(name);
+    if (m.is_string()) return m.get<std::string>();
+    return string(m, "path", where + "." + name);
   }
 
  private:
   const std::string& file_;
 };
 
-DynamicReplicaFrame readFrame(const Reader& a, const JsonValue& f, const std::filesystem::path& split,
+DynamicReplicaFrame readFrame(const Reader& a, const Json& f, const std::filesystem::path& split,
                               const std::string& where) {
   constexpr double kMaxSide = 1 << 16;
   DynamicReplicaFrame fa;
   fa.number = a.integer(a.member(f, "frame_number", where), 0, 1e9, where + ".frame_number");
-  const JsonValue& image = a.member(f, "image", where);
+  const Json& image = a.member(f, "image", where);
   fa.image = (split / a.string(image, "path", where + ".image")).string();
-  const JsonValue& size = a.member(image, "size", where + ".image");
-  if (size.kind != JsonValue::Kind::Array || size.array.size() != 2) a.fail(where + ".image", "\"size\" must be [H, W]");
-  fa.height = a.integer(size.array[0], 1, kMaxSide, where + ".image.size");
-  fa.width = a.integer(size.array[1], 1, kMaxSide, where + ".image.size");
+  const Json& size = a.member(image, "size", where + ".image");
+  if (!size.is_array() || size.size() != 2) a.fail(where + ".image", "\"size\" must be [H, W]");
+  fa.height = a.integer(size[0], 1, kMaxSide, where + ".image.size");
+  fa.width = a.integer(size[1], 1, kMaxSide, where + ".image.size");
   auto resolved = [&](const char* name) {
     const std::string p = a.optionalPath(f, name, where);
     return p.empty() ? p : (split / p).string();
@@ -83,11 +80,11 @@ DynamicReplicaFrame readFrame(const Reader& a, const JsonValue& f, const std::fi
   fa.depth = resolved("depth");
   fa.flow = resolved("flow_forward");
   fa.flowMask = resolved("flow_forward_mask");
-  const JsonValue& viewpoint = a.member(f, "viewpoint", where);
+  const Json& viewpoint = a.member(f, "viewpoint", where);
   const std::string vp = where + ".viewpoint";
   fa.focal = a.numbers(viewpoint, "focal_length", 2, vp)[0];
-  if (const JsonValue* format = viewpoint.member("intrinsics_format"))
-    if (format->kind == JsonValue::Kind::String) fa.intrinsicsFormat = format->string;
+  if (viewpoint.contains("intrinsics_format") && viewpoint.at("intrinsics_format").is_string())
+    fa.intrinsicsFormat = viewpoint.at("intrinsics_format").get<std::string>();
   const auto t = a.numbers(viewpoint, "T", 3, vp);
   std::copy(t.begin(), t.end(), fa.translation);
   return fa;
@@ -97,18 +94,18 @@ DynamicReplicaFrame readFrame(const Reader& a, const JsonValue& f, const std::fi
 
 std::vector<DynamicReplicaAnnotations> parseDynamicReplicaAnnotations(const std::string& json, const std::string& file,
                                                                       const std::string& splitDir) {
-  JsonValue doc;
+  Json doc;
   try {
     doc = checkpoint::parseJson(json.data(), json.size());
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(file + ": " + e.what());
   }
   const Reader a(file);
-  if (doc.kind != JsonValue::Kind::Array) a.fail("top level", "expected a list of frame annotations");
+  if (!doc.is_array()) a.fail("top level", "expected a list of frame annotations");
   std::vector<DynamicReplicaAnnotations> out;
   std::map<std::string, size_t> index;
-  for (size_t i = 0; i < doc.array.size(); ++i) {
-    const JsonValue& f = doc.array[i];
+  for (size_t i = 0; i < doc.size(); ++i) {
+    const Json& f = doc.at(i);
     const std::string where = "annotation " + std::to_string(i);
     const std::string seq = a.string(f, "sequence_name", where);
     const std::string view = a.string(f, "camera_name", where);
