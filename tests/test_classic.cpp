@@ -58,34 +58,26 @@ TEST_CASE("SGBM recovers a constant disparity of a textured plane") {
   const auto left = tex.crop(0, 0, w, h), right = tex.crop(d, 0, w, h);
   const auto r = classic::sgbm(left, right);
   CHECK(classic::sgbmDisparityRange(w) == 48);
-  std::vector<float> interior;
-  int valid = 0, total = 0;
-  for (int y = 8; y < h - 8; ++y)
-    for (int x = 56; x < w - 8; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      ++total;
-      if (r.valid.data[i] > 0.5f) {
-        ++valid;
-        interior.push_back(r.disparity.data[i]);
+  // Over columns [x0, x1) away from the top and bottom: the share SGBM matched and the
+  // median of what it matched.
+  auto matched = [&](int x0, int x1) {
+    std::vector<float> values;
+    int total = 0;
+    for (int y = 8; y < h - 8; ++y)
+      for (int x = x0; x < x1; ++x, ++total) {
+        const size_t i = static_cast<size_t>(y) * w + x;
+        if (r.valid.data[i] > 0.5f) values.push_back(r.disparity.data[i]);
       }
-    }
-  CHECK(valid > 0.9 * total);
-  CHECK(median(interior) == doctest::Approx(d).epsilon(0.02));
+    return std::make_pair(static_cast<double>(values.size()) / total, median(values));
+  };
+  const auto [interiorShare, interior] = matched(56, w - 8);
+  CHECK(interiorShare > 0.9);
+  CHECK(interior == doctest::Approx(d).epsilon(0.02));
   // The left border: a pixel at x ≥ d has its match in the right image, inside the
   // search range (48) or not; one at x < d has none.
-  std::vector<float> border;
-  int borderValid = 0, borderTotal = 0;
-  for (int y = 8; y < h - 8; ++y)
-    for (int x = d + 4; x < 48; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      ++borderTotal;
-      if (r.valid.data[i] > 0.5f) {
-        ++borderValid;
-        border.push_back(r.disparity.data[i]);
-      }
-    }
-  CHECK(borderValid > 0.9 * borderTotal);
-  CHECK(median(border) == doctest::Approx(d).epsilon(0.02));
+  const auto [borderShare, border] = matched(d + 4, 48);
+  CHECK(borderShare > 0.9);
+  CHECK(border == doctest::Approx(d).epsilon(0.02));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < d; ++x) CHECK(r.disparity.data[static_cast<size_t>(y) * w + x] <= x);
 }

@@ -228,7 +228,7 @@ TEST_CASE("the metric flow, shards and what cannot be evaluated") {
   CHECK(contains(test::errorOf([&] { eval::evaluate(*sk, methods({"sgbm"})); }), "give --save-predictions"));
   CHECK(contains(test::errorOf([&] { eval::evaluate(*ds, {}); }), "give --method or --predictions"));
   CHECK(contains(test::errorOf([&] { eval::evaluate(*ds, methods({"sgbm", "sgbm"})); }), "'sgbm' is given twice"));
-  CHECK(contains(test::errorOf([] { eval::findMethod("psmnet"); }), "available: sgbm, sgbm+filter, raftstereo,"));
+  CHECK(contains(test::errorOf([] { eval::findMethod("psmnet"); }), "available: sgbm, sgbm+fill, sgbm+filter, raftstereo,"));
   eval::EvalOptions weighted = methods({"sgbm"});
   weighted.context.network.weights.file = "model.pth";
   CHECK(contains(test::errorOf([&] { eval::evaluate(*ds, weighted); }), "takes no --weights"));

@@ -70,8 +70,9 @@ cv::Mat colourBar(const ColourScale& scale, int height, double focalBaseline) {
   for (int k = 0; k < ticks; ++k) {
     const int y = top + (span - 1) * k / (ticks - 1);
     const double v = hi - (hi - lo) * k / (ticks - 1);
-    cv::line(bar, {margin + barWidth, y}, {margin + barWidth + 3, y}, ink);
-    cv::putText(bar, tickText(v, focalBaseline, hi - lo), {margin + barWidth + 5, y + textHeight / 2 - baseline / 2},
+    // The tick inside the bar's edge, so it does not read as a minus sign.
+    cv::line(bar, {margin + barWidth - 4, y}, {margin + barWidth - 1, y}, cv::Scalar(0, 0, 0));
+    cv::putText(bar, tickText(v, focalBaseline, hi - lo), {margin + barWidth + 4, y + textHeight / 2 - baseline / 2},
                 cv::FONT_HERSHEY_SIMPLEX, fs, ink, 1, cv::LINE_AA);
   }
   return bar;
@@ -89,35 +90,29 @@ void label(cv::Mat& image, const std::string& text, cv::Point at) {
               cv::LINE_AA);
 }
 
-cv::Mat sideBySide(const std::vector<cv::Mat>& images, int gap) {
-  int width = 0, height = 0;
+namespace {
+
+// Images along x (horizontal) or y, `gap` neutral pixels apart, padded across to the largest.
+cv::Mat joined(const std::vector<cv::Mat>& images, int gap, bool horizontal) {
+  int along = 0, across = 0;
   for (const auto& m : images) {
-    width += m.cols + (width > 0 ? gap : 0);
-    height = std::max(height, m.rows);
+    along += (horizontal ? m.cols : m.rows) + (along > 0 ? gap : 0);
+    across = std::max(across, horizontal ? m.rows : m.cols);
   }
-  cv::Mat out(height, width, CV_8UC3, neutral());
-  int x = 0;
+  cv::Mat out = horizontal ? cv::Mat(across, along, CV_8UC3, neutral()) : cv::Mat(along, across, CV_8UC3, neutral());
+  int at = 0;
   for (const auto& m : images) {
-    m.copyTo(out(cv::Rect(x, 0, m.cols, m.rows)));
-    x += m.cols + gap;
+    m.copyTo(out(horizontal ? cv::Rect(at, 0, m.cols, m.rows) : cv::Rect(0, at, m.cols, m.rows)));
+    at += (horizontal ? m.cols : m.rows) + gap;
   }
   return out;
 }
 
-cv::Mat stacked(const std::vector<cv::Mat>& images, int gap) {
-  int width = 0, height = 0;
-  for (const auto& m : images) {
-    height += m.rows + (height > 0 ? gap : 0);
-    width = std::max(width, m.cols);
-  }
-  cv::Mat out(height, width, CV_8UC3, neutral());
-  int y = 0;
-  for (const auto& m : images) {
-    m.copyTo(out(cv::Rect(0, y, m.cols, m.rows)));
-    y += m.rows + gap;
-  }
-  return out;
-}
+}  // namespace
+
+cv::Mat sideBySide(const std::vector<cv::Mat>& images, int gap) { return joined(images, gap, true); }
+
+cv::Mat stacked(const std::vector<cv::Mat>& images, int gap) { return joined(images, gap, false); }
 
 cv::Mat evenSized(const cv::Mat& image) {
   if (image.cols % 2 == 0 && image.rows % 2 == 0) return image;
