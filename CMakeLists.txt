@@ -8,6 +8,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# OFF builds the engine alone (cl/, net/, kernels/, `bidacl selftest|devices|inspect`, the
+# network benchmarks) with a C++17 compiler, CMake, OpenCL and zlib: for accelerator
+# machines that have nothing else.
+option(BIDACL_VIDEO "build the video layer (OpenCV), every command and the tests" ON)
 include(cmake/dependencies.cmake)
 
 # Kernel sources are compiled into the binary so the tool runs from any directory.
@@ -21,21 +25,37 @@ add_custom_command(
   DEPENDS ${BIDACL_KERNELS} ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
   COMMENT "Embedding OpenCL kernels" VERBATIM)
 
-file(GLOB_RECURSE BIDACL_LIB_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/cl/*.cpp ${CMAKE_SOURCE_DIR}/net/*.cpp ${CMAKE_SOURCE_DIR}/video/*.cpp)
+# bidacl_core: the engine (cl/, net/, the kernels: OpenCL and zlib only) and, with
+# BIDACL_VIDEO, the video layer.
+set(BIDACL_LIB_GLOBS ${CMAKE_SOURCE_DIR}/cl/*.cpp ${CMAKE_SOURCE_DIR}/net/*.cpp)
+if(BIDACL_VIDEO)
+  list(APPEND BIDACL_LIB_GLOBS ${CMAKE_SOURCE_DIR}/video/*.cpp)
+endif()
+file(GLOB_RECURSE BIDACL_LIB_SOURCES CONFIGURE_DEPENDS ${BIDACL_LIB_GLOBS})
 list(FILTER BIDACL_LIB_SOURCES EXCLUDE REGEX "/video/cli/")
 add_library(bidacl_core STATIC ${BIDACL_LIB_SOURCES} ${BIDACL_KERNEL_CPP})
 target_include_directories(bidacl_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(bidacl_core PUBLIC CL_HPP_TARGET_OPENCL_VERSION=120
   CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_TARGET_OPENCL_VERSION=120)
 target_compile_options(bidacl_core PRIVATE -Wall -Wextra)
-target_link_libraries(bidacl_core PUBLIC OpenCL::OpenCL clblast ${OpenCV_LIBS} Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
-target_include_directories(bidacl_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-
-file(GLOB BIDACL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/video/cli/*.cpp)
+if(BIDACL_VIDEO)
+  target_link_libraries(bidacl_core PUBLIC OpenCL::OpenCL clblast ${OpenCV_LIBS} Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
+  target_include_directories(bidacl_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+  file(GLOB BIDACL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/video/cli/*.cpp)
+else()
+  target_link_libraries(bidacl_core PUBLIC OpenCL::OpenCL ZLIB::ZLIB Threads::Threads)
+  # The commands that need only the engine.
+  set(BIDACL_CLI_SOURCES main.cpp args.cpp cmd_devices.cpp cmd_selftest.cpp cmd_inspect.cpp)
+  list(TRANSFORM BIDACL_CLI_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/video/cli/)
+endif()
 add_executable(bidacl ${BIDACL_CLI_SOURCES})
 target_link_libraries(bidacl PRIVATE bidacl_core)
+# The two sources that list the commands and the op cases.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/video/cli/main.cpp ${CMAKE_SOURCE_DIR}/video/cli/cmd_selftest.cpp
+                            PROPERTIES COMPILE_DEFINITIONS BIDACL_VIDEO=$<BOOL:${BIDACL_VIDEO}>)
 
-enable_testing()
-add_subdirectory(tests)
 add_subdirectory(bench)
+if(BIDACL_VIDEO)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

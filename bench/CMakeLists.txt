@@ -1,4 +1,7 @@
 file(GLOB BIDACL_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(NOT BIDACL_VIDEO)  # these use the video layer
+  list(FILTER BIDACL_BENCHES EXCLUDE REGEX "/bench_(metrics|pipeline|synth)\\.cpp$")
+endif()
 foreach(src ${BIDACL_BENCHES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -6,6 +6,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "cl/device_choice.h"
 #include "cl/error.h"
 
 namespace bidacl::ocl {
@@ -84,9 +85,9 @@ DeviceInfo selectDevice(const std::string& selectorIn) {
   }
   auto all = listDevices();
   if (selector.empty()) {
-    for (const auto& d : all)
-      if (d.type == "GPU") return d;
-    return all.front();
+    if (const DeviceInfo* d = defaultDevice(all)) return *d;
+    throw std::runtime_error("only simulators among the OpenCL devices; name one with --device or BIDACL_DEVICE:" +
+                             describe(all));
   }
   std::smatch m;
   static const std::regex indexForm(R"(^\s*(\d+)\s*:\s*(\d+)\s*$)");

@@ -1,5 +1,8 @@
 #include "cl/runtime.h"
 
+#include <cstdlib>
+#include <stdexcept>
+
 namespace bidacl::ocl {
 
 size_t roundUp(size_t n, size_t multiple) { return (n + multiple - 1) / multiple * multiple; }
@@ -35,7 +38,15 @@ void Kernel::setArg(cl_uint index, size_t size, const void* value) const {
   return event;
 }
 
+// BIDACL_PLAN_AS=GPU (or CPU) in the environment when a Runtime is made sets the device
+// type its ops choose their plans for, held as device().type: the GPU plans then run on
+// a CPU driver, to be checked there against the CPU plans.
 Runtime::Runtime(const std::string& selector, int queues) : device_(selectDevice(selector)) {
+  if (const char* plans = std::getenv("BIDACL_PLAN_AS"); plans && *plans) {
+    if (std::string(plans) != "GPU" && std::string(plans) != "CPU")
+      throw std::invalid_argument(std::string("BIDACL_PLAN_AS='") + plans + "': expected GPU or CPU");
+    device_.type = plans;
+  }
   cl_int err = CL_SUCCESS;
   context_ = ::cl::Context(device_.device, nullptr, nullptr, nullptr, &err);
   check(err, "clCreateContext", "", device_.name);

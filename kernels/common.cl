@@ -60,6 +60,9 @@ DEFINE_GRID_COORDINATE(grid_coordinate16, float16)
 // to [-2, size+1] first so the int conversion is defined; that keeps taps outside the
 // image outside it. (The tests on a+1 are written as tests on a: compared as a+1, LLVM
 // forms an overflow intrinsic that keeps PoCL from vectorising the work-group loop.)
+// Integer vector min/max/clamp take vector bounds in every kernel: Oclgrind 21.10 reads
+// the scalar-bound forms (min(int16, int), clamp(int16, int, int)) from uninitialised
+// lanes, so their results there are garbage.
 #define DEFINE_AXIS_TAPS(NAME, F, I, TO_INT)                                   \
   inline void NAME(F s, int size, I* i0, I* i1, F* w0, F* w1) {                \
     s = clamp(s, -2.0f, (float)size + 1.0f);                                   \
@@ -68,8 +71,8 @@ DEFINE_GRID_COORDINATE(grid_coordinate16, float16)
     const F t = s - f;                                                         \
     *w0 = select((F)0.0f, 1.0f - t, (I)(a >= 0 && a < size));                 \
     *w1 = select((F)0.0f, t, (I)(a >= -1 && a < size - 1));                    \
-    *i0 = clamp(a, 0, size - 1);                                               \
-    *i1 = clamp(a, -1, size - 2) + 1;                                          \
+    *i0 = clamp(a, (I)0, (I)(size - 1));                                       \
+    *i1 = clamp(a, (I)(-1), (I)(size - 2)) + 1;                                \
   }
 DEFINE_AXIS_TAPS(axis_taps, float, int, (int))
 DEFINE_AXIS_TAPS(axis_taps16, float16, int16, convert_int16)
@@ -152,7 +155,7 @@ inline int block_start(int b, int W) { return min(16 * b, max(W - 16, 0)); }
 
 // The 16 pixel columns of a block starting at x0; lanes past the row's end (W < 16 only)
 // repeat its last pixel (they are computed and not stored).
-inline int16 block_columns(int x0, int W) { return min(x0 + LANES16, W - 1); }
+inline int16 block_columns(int x0, int W) { return min(x0 + LANES16, (int16)(W - 1)); }
 
 // row[clamp(x0 + l, 0, len − 1)] for l < 16: a vector load unless the block reaches past
 // either end of the row.

@@ -96,6 +96,22 @@ inline void window_taps(float c, int size, int* i0, int* i1, float* w0, float* w
     axis_taps(grid_coordinate(c + (float)(d - RADIUS), size), size, &i0[d], &i1[d], &w0[d], &w1[d]);
 }
 
+// The lookup window of query pixel (px, py) of item n (of H1×W1 query pixels) on a level
+// of h×w: centre (p + flow(p))/2^level, its taps along x and along y.
+typedef struct {
+  int x0[TAPS], x1[TAPS], y0[TAPS], y1[TAPS];
+  float wx0[TAPS], wx1[TAPS], wy0[TAPS], wy1[TAPS];
+} lookup_window;
+
+inline __attribute__((always_inline)) void pixel_window(__global const float* flow, int flow_ns, int n, int px,
+                                                        int py, int H1, int W1, int h, int w, int level,
+                                                        lookup_window* t) {
+  __global const float* f = flow + n * flow_ns + py * W1 + px;
+  const float inv = 1.0f / (float)(1 << level);
+  window_taps(((float)px + f[0]) * inv, w, t->x0, t->x1, t->wx0, t->wx1);
+  window_taps(((float)py + f[H1 * W1]) * inv, h, t->y0, t->y1, t->wy0, t->wy1);
+}
+
 // RAFT's lookup of one level: out[level·TAPS² + (dx+R)·TAPS + (dy+R)] = the level's
 // plane of query pixel p sampled at c + (dx, dy), c = (p + flow(p))/2^level, with
 // grid_sample's four taps (zeros outside). The taps along x depend on dx only and those
@@ -105,12 +121,8 @@ __kernel void corr_lookup(CTENSOR(vol), CTENSOR(flow), int flow_ns, TENSOR(out),
   const int px = get_global_id(0), py = get_global_id(1), n = get_global_id(2);
   if (px >= W1) return;
   const int plane1 = H1 * W1;
-  __global const float* f = PTR(flow) + n * flow_ns + py * W1 + px;
-  const float inv = 1.0f / (float)(1 << level);
-  int x0[TAPS], x1[TAPS], y0[TAPS], y1[TAPS];
-  float wx0[TAPS], wx1[TAPS], wy0[TAPS], wy1[TAPS];
-  window_taps(((float)px + f[0]) * inv, w, x0, x1, wx0, wx1);
-  window_taps(((float)py + f[plane1]) * inv, h, y0, y1, wy0, wy1);
+  lookup_window t;
+  pixel_window(PTR(flow), flow_ns, n, px, py, H1, W1, h, w, level, &t);
   __global const float* v = PTR(vol) + ((long)n * plane1 + py * W1 + px) * h * w;
   __global float* o = PTR(out) + n * out_ns + level * TAPS * TAPS * plane1 + py * W1 + px;
 #pragma unroll
@@ -118,8 +130,8 @@ __kernel void corr_lookup(CTENSOR(vol), CTENSOR(flow), int flow_ns, TENSOR(out),
 #pragma unroll
     for (int dy = 0; dy < TAPS; ++dy)
       o[(dx * TAPS + dy) * plane1] =
-          v[y0[dy] * w + x0[dx]] * (wx0[dx] * wy0[dy]) + v[y0[dy] * w + x1[dx]] * (wx1[dx] * wy0[dy]) +
-          v[y1[dy] * w + x0[dx]] * (wx0[dx] * wy1[dy]) + v[y1[dy] * w + x1[dx]] * (wx1[dx] * wy1[dy]);
+          v[t.y0[dy] * w + t.x0[dx]] * (t.wx0[dx] * t.wy0[dy]) + v[t.y0[dy] * w + t.x1[dx]] * (t.wx1[dx] * t.wy0[dy]) +
+          v[t.y1[dy] * w + t.x0[dx]] * (t.wx0[dx] * t.wy1[dy]) + v[t.y1[dy] * w + t.x1[dx]] * (t.wx1[dx] * t.wy1[dy]);
 }
 
 // ---- The same lookup computed from the features (no volume) ----
@@ -173,14 +185,10 @@ __kernel void corr_lookup_features(CTENSOR(f1), CTENSOR(f2), CTENSOR(flow), int 
   const int px = get_global_id(0), py = get_global_id(1), n = get_global_id(2);
   if (px >= W1) return;
   const int plane1 = H1 * W1;
-  __global const float* f = PTR(flow) + n * flow_ns + py * W1 + px;
-  const float inv = 1.0f / (float)(1 << level);
-  int x0[TAPS], x1[TAPS], y0[TAPS], y1[TAPS];
-  float wx0[TAPS], wx1[TAPS], wy0[TAPS], wy1[TAPS];
-  window_taps(((float)px + f[0]) * inv, w, x0, x1, wx0, wx1);
-  window_taps(((float)py + f[plane1]) * inv, h, y0, y1, wy0, wy1);
-  const int xs = x0[0], ys = y0[0];
-  const int nx = min(x1[TAPS - 1] - xs + 1, SPAN), ny = min(y1[TAPS - 1] - ys + 1, SPAN);
+  lookup_window t;
+  pixel_window(PTR(flow), flow_ns, n, px, py, H1, W1, h, w, level, &t);
+  const int xs = t.x0[0], ys = t.y0[0];
+  const int nx = min(t.x1[TAPS - 1] - xs + 1, SPAN), ny = min(t.y1[TAPS - 1] - ys + 1, SPAN);
   __global const float* a = PTR(f1) + ((long)n * plane1 + py * W1 + px) * C;
   __global const float* b = PTR(f2) + (long)n * h * w * C;
   float corr[SPAN][SPAN];
@@ -188,11 +196,11 @@ __kernel void corr_lookup_features(CTENSOR(f1), CTENSOR(f2), CTENSOR(flow), int 
     for (int ix = 0; ix < nx; ++ix) corr[iy][ix] = dot_channels(a, b + ((long)(ys + iy) * w + xs + ix) * C, C) * scale;
   __global float* o = PTR(out) + n * out_ns + level * TAPS * TAPS * plane1 + py * W1 + px;
   for (int dx = 0; dx < TAPS; ++dx) {
-    const int a0 = x0[dx] - xs, a1 = x1[dx] - xs;
+    const int a0 = t.x0[dx] - xs, a1 = t.x1[dx] - xs;
     for (int dy = 0; dy < TAPS; ++dy) {
-      const int b0 = y0[dy] - ys, b1 = y1[dy] - ys;
-      o[(dx * TAPS + dy) * plane1] = corr[b0][a0] * (wx0[dx] * wy0[dy]) + corr[b0][a1] * (wx1[dx] * wy0[dy]) +
-                                     corr[b1][a0] * (wx0[dx] * wy1[dy]) + corr[b1][a1] * (wx1[dx] * wy1[dy]);
+      const int b0 = t.y0[dy] - ys, b1 = t.y1[dy] - ys;
+      o[(dx * TAPS + dy) * plane1] = corr[b0][a0] * (t.wx0[dx] * t.wy0[dy]) + corr[b0][a1] * (t.wx1[dx] * t.wy0[dy]) +
+                                     corr[b1][a0] * (t.wx0[dx] * t.wy1[dy]) + corr[b1][a1] * (t.wx1[dx] * t.wy1[dy]);
     }
   }
 }

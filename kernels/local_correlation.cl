@@ -20,27 +20,78 @@ inline __attribute__((always_inline)) void store_mean(const float16* acc, __glob
   for (int k = 0; k < WIN_H * WIN_W; ++k) store16(acc[k] / (float)C, o + k * plane, n);
 }
 
-// Without sampling: R' = r.
-__kernel void local_correlation(CTENSOR(l), int l_ns, CTENSOR(r), int r_ns, TENSOR(out), int out_ns, int N, int C,
-                                int H, int W) {
-  const int x0 = block_start(get_global_id(0), W), py = get_global_id(1), z = get_global_id(2);
-  const int m = z / N, n = z % N, plane = H * W;
+// The work-item's block: 16 pixels of row py from column x0, against right item z =
+// m·N + n; rows holds the window's edge-replicated rows (times W).
+typedef struct {
+  int x0, py, z, m, n, plane;
   int rows[WIN_H];
+} tfcl_block;
+
+inline __attribute__((always_inline)) tfcl_block block_of(int N, int H, int W) {
+  tfcl_block b;
+  b.x0 = block_start(get_global_id(0), W);
+  b.py = get_global_id(1);
+  b.z = get_global_id(2);
+  b.m = b.z / N;
+  b.n = b.z % N;
+  b.plane = H * W;
 #pragma unroll
-  for (int r = 0; r < WIN_H; ++r) rows[r] = clamp(py + r - WIN_H / 2, 0, H - 1) * W;
-  __global const float* lp = PTR(l) + n * l_ns + py * W;
-  __global const float* rp = PTR(r) + z * r_ns;
+  for (int r = 0; r < WIN_H; ++r) b.rows[r] = clamp(b.py + r - WIN_H / 2, 0, H - 1) * W;
+  return b;
+}
+
+// How R' is sampled along one window row, per half of its span: the half's columns
+// clamp(start + l) are sampled as the in-row block at `first` (shifted loads for a
+// smooth disparity) and, at the borders, permuted into place.
+typedef struct {
+  gather16 g[2];
+  float16 w0[2], w1[2];
+  bool moved[2];
+  uint16 sel[2];
+} sampled_row;
+
+// The span pair of window row r for channel plane rp: R' = r (sampled null) or r sampled.
+inline __attribute__((always_inline)) void span_pair(__global const float* rp, const tfcl_block* b,
+                                                     const sampled_row* sampled, int r, int W, float16* s) {
+#pragma unroll
+  for (int h = 0; h < 2; ++h) {
+    if (!sampled) {
+      s[h] = load16_clamped(rp + b->rows[r], b->x0 - REACH + 16 * h, W);
+      continue;
+    }
+    const sampled_row* t = &sampled[r];
+    float16 v0, v1;
+    gather16_taps(rp + b->rows[r], &t->g[h], &v0, &v1);
+    s[h] = v0 * t->w0[h] + v1 * t->w1[h];
+    if (t->moved[h]) s[h] = shuffle(s[h], t->sel[h]);
+  }
+}
+
+// The block's mean over C of l · R' for every window tap, stored.
+inline __attribute__((always_inline)) void correlate(const tfcl_block* b, __global const float* lp,
+                                                     __global const float* rp, const sampled_row* sampled,
+                                                     __global float* o, int C, int W) {
   float16 acc[WIN_H * WIN_W];
 #pragma unroll
   for (int k = 0; k < WIN_H * WIN_W; ++k) acc[k] = 0.0f;
-  for (int c = 0; c < C; ++c, lp += plane, rp += plane) {
-    const float16 lv = load16_clamped(lp, x0, W);
+  for (int c = 0; c < C; ++c, lp += b->plane, rp += b->plane) {
+    const float16 lv = load16_clamped(lp, b->x0, W);
 #pragma unroll
-    for (int r = 0; r < WIN_H; ++r)
-      accumulate_row(lv, load16_clamped(rp + rows[r], x0 - REACH, W), load16_clamped(rp + rows[r], x0 - REACH + 16, W),
-                     r, acc);
+    for (int r = 0; r < WIN_H; ++r) {
+      float16 s[2];
+      span_pair(rp, b, sampled, r, W, s);
+      accumulate_row(lv, s[0], s[1], r, acc);
+    }
   }
-  store_mean(acc, PTR(out) + n * out_ns + 9 * m * plane + py * W + x0, plane, C, W - x0);
+  store_mean(acc, o, b->plane, C, W - b->x0);
+}
+
+// Without sampling: R' = r.
+__kernel void local_correlation(CTENSOR(l), int l_ns, CTENSOR(r), int r_ns, TENSOR(out), int out_ns, int N, int C,
+                                int H, int W) {
+  const tfcl_block b = block_of(N, H, W);
+  correlate(&b, PTR(l) + b.n * l_ns + b.py * W, PTR(r) + b.z * r_ns, 0,
+            PTR(out) + b.n * out_ns + 9 * b.m * b.plane + b.py * W + b.x0, C, W);
 }
 
 // TFCL as the release computes it: R' = r sampled at (q.x + d(q), q.y) as warp_horizontal
@@ -48,49 +99,22 @@ __kernel void local_correlation(CTENSOR(l), int l_ns, CTENSOR(r), int r_ns, TENS
 // map is never stored. disp item n, channel 0.
 __kernel void warp_local_correlation(CTENSOR(l), int l_ns, CTENSOR(r), int r_ns, CTENSOR(disp), int disp_ns,
                                      TENSOR(out), int out_ns, int N, int C, int H, int W) {
-  const int x0 = block_start(get_global_id(0), W), py = get_global_id(1), z = get_global_id(2);
-  const int m = z / N, n = z % N, plane = H * W;
-  int rows[WIN_H];
-  gather16 g[WIN_H][2];
-  float16 w0[WIN_H][2], w1[WIN_H][2];
-  bool moved[WIN_H][2];
-  uint16 sel[WIN_H][2];
+  const tfcl_block b = block_of(N, H, W);
+  sampled_row sampled[WIN_H];
 #pragma unroll
   for (int r = 0; r < WIN_H; ++r) {
-    rows[r] = clamp(py + r - WIN_H / 2, 0, H - 1) * W;
-    __global const float* drow = PTR(disp) + n * disp_ns + rows[r];
+    __global const float* drow = PTR(disp) + b.n * disp_ns + b.rows[r];
 #pragma unroll
     for (int h = 0; h < 2; ++h) {
-      // The half's columns clamp(start + l) are sampled as the in-row block at `first`
-      // (shifted loads for a smooth disparity) and, at the borders, permuted into place.
-      const int start = x0 - REACH + 16 * h, first = clamp(start, 0, max(W - 16, 0));
+      const int start = b.x0 - REACH + 16 * h, first = clamp(start, 0, max(W - 16, 0));
       int16 ia, ib;
       axis_taps16(grid_coordinate16(convert_float16(block_columns(first, W)) + load16_clamped(drow, first, W), W), W,
-                  &ia, &ib, &w0[r][h], &w1[r][h]);
-      g[r][h] = make_gather16(ia, ib, first, W);
-      moved[r][h] = first != start;
-      sel[r][h] = convert_uint16(clamp(start + LANES16, 0, W - 1) - first);
+                  &ia, &ib, &sampled[r].w0[h], &sampled[r].w1[h]);
+      sampled[r].g[h] = make_gather16(ia, ib, first, W);
+      sampled[r].moved[h] = first != start;
+      sampled[r].sel[h] = convert_uint16(clamp(start + LANES16, (int16)0, (int16)(W - 1)) - first);
     }
   }
-  __global const float* lp = PTR(l) + n * l_ns + py * W;
-  __global const float* rp = PTR(r) + z * r_ns;
-  float16 acc[WIN_H * WIN_W];
-#pragma unroll
-  for (int k = 0; k < WIN_H * WIN_W; ++k) acc[k] = 0.0f;
-  for (int c = 0; c < C; ++c, lp += plane, rp += plane) {
-    const float16 lv = load16_clamped(lp, x0, W);
-#pragma unroll
-    for (int r = 0; r < WIN_H; ++r) {
-      float16 s[2];
-#pragma unroll
-      for (int h = 0; h < 2; ++h) {
-        float16 v0, v1;
-        gather16_taps(rp + rows[r], &g[r][h], &v0, &v1);
-        s[h] = v0 * w0[r][h] + v1 * w1[r][h];
-        if (moved[r][h]) s[h] = shuffle(s[h], sel[r][h]);
-      }
-      accumulate_row(lv, s[0], s[1], r, acc);
-    }
-  }
-  store_mean(acc, PTR(out) + n * out_ns + 9 * m * plane + py * W + x0, plane, C, W - x0);
+  correlate(&b, PTR(l) + b.n * l_ns + b.py * W, PTR(r) + b.z * r_ns, sampled,
+            PTR(out) + b.n * out_ns + 9 * b.m * b.plane + b.py * W + b.x0, C, W);
 }

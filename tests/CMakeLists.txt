@@ -60,3 +60,36 @@ if(BIDACL_FUZZ)
     set_tests_properties(fuzz_checkpoint PROPERTIES TIMEOUT 900)
   endif()
 endif()
+
+# Oclgrind, a second OpenCL implementation: a simulated GPU-typed device, so every op takes
+# its GPU plan, that checks every memory access (tests/oclgrind/selftest.sh fails on a
+# mismatch and on any error Oclgrind reports). It interprets every work-item, hence the
+# small size class. Data-race detection costs several times more: it runs over the ops
+# whose kernels use local memory or barriers (add an op here when its kernel does).
+# Oclgrind 21.10's --uninitialized aborts on LLVM's `freeze` (most kernels that divide by
+# a variable), reports min/max over int8 halves of defined values (hmin16 in
+# kernels/common.cl) and crashes after a few kernels, so it runs over the ops it handles.
+find_program(BIDACL_OCLGRIND oclgrind)
+if(BIDACL_OCLGRIND)
+  set(oclgrind_selftest ${CMAKE_CURRENT_SOURCE_DIR}/oclgrind/selftest.sh $<TARGET_FILE:bidacl>)
+  set(BIDACL_LOCAL_MEMORY_OPS instanceNorm batchNormBatchStats)
+  set(BIDACL_UNINITIALIZED_OPS axpby mul gruCombine affine contextUpsample)
+  list(TRANSFORM BIDACL_LOCAL_MEMORY_OPS PREPEND "--op;" OUTPUT_VARIABLE local_memory_ops)
+  list(TRANSFORM BIDACL_UNINITIALIZED_OPS PREPEND "--op;" OUTPUT_VARIABLE uninitialized_ops)
+  add_test(NAME oclgrind_selftest COMMAND ${oclgrind_selftest} --check-api -- --size small)
+  add_test(NAME oclgrind_data_races COMMAND ${oclgrind_selftest} --data-races -- --size small ${local_memory_ops})
+  add_test(NAME oclgrind_uninitialized COMMAND ${oclgrind_selftest} --uninitialized -- --size small ${uninitialized_ops})
+  # Under oclgrind the simulator is the only device: the default refuses it, its name selects it.
+  add_test(NAME oclgrind_device_choice COMMAND ${BIDACL_OCLGRIND} $<TARGET_FILE:test_device_selection>)
+  set_tests_properties(oclgrind_selftest oclgrind_data_races oclgrind_uninitialized oclgrind_device_choice
+                       PROPERTIES TIMEOUT 900)
+else()
+  message(WARNING "oclgrind not found (apt-get install oclgrind, or run tools/setup): the Oclgrind tests are not registered")
+endif()
+
+# The engine alone (BIDACL_VIDEO=OFF) configures and builds where OpenCV, Eigen, CLBlast
+# and doctest cannot be found, and its selftest runs.
+add_test(NAME engine_only_build
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/engine_only
+                 -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_only_build.cmake)
+set_tests_properties(engine_only_build PROPERTIES TIMEOUT 1800)

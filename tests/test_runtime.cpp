@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 
+#include "cl/device_choice.h"
 #include "cl/runtime.h"
 #include "net/ops/elementwise.h"
 #include "tests/support.h"
@@ -18,10 +19,8 @@ TEST_CASE("device selection by index, by name and by default") {
   std::string part = first.name.substr(0, std::min<size_t>(first.name.size(), 6));
   for (auto& ch : part) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   CHECK(ocl::selectDevice(part).name == first.name);
-  bool anyGpu = false;
-  for (const auto& d : all) anyGpu |= d.type == "GPU";
-  const auto def = ocl::selectDevice("");
-  CHECK((anyGpu ? def.type == "GPU" : def.name == first.name));
+  REQUIRE(ocl::defaultDevice(all));
+  CHECK(ocl::selectDevice("").name == ocl::defaultDevice(all)->name);
 }
 
 TEST_CASE("a bad device selector names what is available") {

@@ -25,6 +25,7 @@ struct Spec {
   bool residual = false;
   bool views = false;  // input, output and residual as channel views of wider tensors
   std::optional<ConvPlan> plan;
+  bool inSmall = false;  // in the small size class
 
   Spec(ocl::Shape xs, ocl::Shape ws, Act a = Act::None) : x(std::move(xs)), w(std::move(ws)), act(a) {}
   Spec& s(int v) { stride = v; return *this; }
@@ -32,6 +33,7 @@ struct Spec {
   Spec& res() { residual = true; return *this; }
   Spec& view() { views = true; return *this; }
   Spec& force(ConvPlan p) { plan = p; return *this; }
+  Spec& small() { inSmall = true; return *this; }
 };
 
 ConvPlan plan(ConvPlan::Path path, int vw, int ob, int rb, int local, bool obFast = true) {
@@ -182,14 +184,14 @@ std::vector<OpCase> convCases() {
   using P = ConvPlan::Path;
   std::vector<Spec> specs = {
       // 2-D, the planner's own choices.
-      Spec({2, 3, 7, 19}, {5, 3, 3, 3}, Act::ReLU),
+      Spec({2, 3, 7, 19}, {5, 3, 3, 3}, Act::ReLU).small(),
       Spec({1, 1, 5, 3}, {1, 1, 3, 3}),
       Spec({1, 2, 17, 33}, {20, 2, 3, 3}, Act::LeakyReLU01),
       Spec({1, 48, 9, 37}, {48, 48, 3, 3}).res(),
       Spec({1, 160, 6, 21}, {24, 160, 3, 3}, Act::ReLU),
       Spec({1, 3, 23, 75}, {16, 3, 7, 7}, Act::ReLU).s(2),
       Spec({2, 5, 18, 71}, {12, 5, 3, 3}, Act::ReLU).s(2).res(),
-      Spec({1, 7, 9, 13}, {9, 7, 1, 1}).s(2),
+      Spec({1, 7, 9, 13}, {9, 7, 1, 1}).s(2).small(),
       Spec({3, 9, 5, 13}, {96, 9, 1, 1}, Act::GELU),
       Spec({1, 6, 11, 21}, {10, 6, 1, 5}, Act::Sigmoid),
       Spec({1, 6, 11, 21}, {10, 6, 5, 1}, Act::Tanh),
@@ -197,38 +199,40 @@ std::vector<OpCase> convCases() {
       Spec({2, 2, 13, 17}, {2, 2, 7, 7}),
       Spec({1, 10, 12, 20}, {10, 1, 7, 7}).g(10),
       Spec({2, 19, 13, 35}, {19, 1, 7, 7}, Act::GELU).g(19).res().view(),
-      Spec({1, 6, 5, 9}, {6, 1, 3, 3}, Act::ReLU).s(2).g(6),
-      Spec({1, 4, 7, 9}, {6, 2, 3, 3}, Act::ReLU).g(2),
-      Spec({1, 3, 10, 11}, {4, 3, 3, 3}).s(3),
+      Spec({1, 6, 5, 9}, {6, 1, 3, 3}, Act::ReLU).s(2).g(6).small(),
+      Spec({1, 4, 7, 9}, {6, 2, 3, 3}, Act::ReLU).g(2).small(),
+      Spec({1, 3, 10, 11}, {4, 3, 3, 3}).s(3).small(),
       // Channel views in and out, with and without a residual.
-      Spec({2, 5, 6, 21}, {17, 5, 3, 3}, Act::ReLU).res().view(),
+      Spec({2, 5, 6, 21}, {17, 5, 3, 3}, Act::ReLU).res().view().small(),
       Spec({2, 4, 7, 18}, {6, 4, 3, 3}, Act::LeakyReLU01).s(2).view(),
-      Spec({2, 8, 3, 7}, {5, 8, 1, 1}).res().view(),
+      Spec({2, 8, 3, 7}, {5, 8, 1, 1}).res().view().small(),
       // Forced paths and blockings: the fallback, other CPU blockings, a GPU-style plan.
       Spec({2, 5, 6, 21}, {17, 5, 3, 3}, Act::ReLU).res().view().force(plan(P::Generic, 1, 1, 1, 8)),
       Spec({1, 6, 13, 29}, {21, 6, 3, 3}).res().force(plan(P::Direct, 16, 16, 2, 4)),
       Spec({1, 6, 13, 45}, {21, 6, 3, 3}, Act::ReLU).s(2).force(plan(P::Direct, 8, 4, 4, 2, false)),
-      Spec({2, 3, 11, 15}, {9, 3, 7, 7}, Act::ReLU).s(2).res().view().force(plan(P::Direct, 1, 8, 1, 16, false)),
+      Spec({2, 3, 11, 15}, {9, 3, 7, 7}, Act::ReLU).s(2).res().view().force(plan(P::Direct, 1, 8, 1, 16, false)).small(),
       Spec({1, 5, 9, 23}, {5, 1, 7, 7}).g(5).force(plan(P::Depthwise, 4, 1, 2, 8)),
       // 3-D: the GRU's separable kernels, the flow head's 3×3×3, a pointwise one.
       Spec({1, 5, 3, 5, 45}, {7, 5, 1, 1, 15}, Act::GELU),
       Spec({2, 8, 4, 6, 13}, {4, 8, 1, 1, 5}, Act::Sigmoid),
-      Spec({1, 8, 4, 9, 10}, {4, 8, 1, 5, 1}, Act::Tanh),
+      Spec({1, 8, 4, 9, 10}, {4, 8, 1, 5, 1}, Act::Tanh).small(),
       Spec({1, 8, 6, 5, 7}, {4, 8, 5, 1, 1}, Act::ReLU),
       Spec({2, 3, 4, 6, 40}, {5, 3, 3, 3, 3}, Act::ReLU).view(),
-      Spec({1, 7, 3, 4, 9}, {3, 7, 1, 1, 1}).res().view(),
+      Spec({1, 7, 3, 4, 9}, {3, 7, 1, 1, 1}).res().view().small(),
       Spec({2, 6, 5, 4, 11}, {9, 6, 5, 1, 1}, Act::Sigmoid).res().view(),
-      Spec({1, 4, 3, 5, 6}, {2, 4, 3, 3, 3}).res().view().force(plan(P::Generic, 1, 1, 1, 8)),
+      Spec({1, 4, 3, 5, 6}, {2, 4, 3, 3, 3}).res().view().force(plan(P::Generic, 1, 1, 1, 8)).small(),
       // IGEV's hourglass: 3×3×3 stride 2 (even and odd extents, frames and rows at the edges).
       Spec({1, 8, 8, 8, 40}, {16, 8, 3, 3, 3}, Act::LeakyReLU001).s(2),
-      Spec({2, 3, 7, 5, 37}, {5, 3, 3, 3, 3}, Act::ReLU).s(2).view(),
+      Spec({2, 3, 7, 5, 37}, {5, 3, 3, 3, 3}, Act::ReLU).s(2).view().small(),
       Spec({1, 4, 5, 6, 9}, {3, 4, 3, 3, 3}).s(2).res().force(plan(P::Generic, 1, 1, 1, 8)),
   };
   std::vector<OpCase> cases;
-  for (const Spec& s : specs)
+  for (const Spec& s : specs) {
     cases.push_back({s.x.size() == 5 ? "Conv3d" : "Conv2d", describe(s),
                      [s](ocl::Runtime& rt, std::mt19937& rng) { return runCase(s, rt, rng); }});
-  cases.push_back({"foldBatchNorm", "conv3x3 5->7 then BN", foldCase});
+    cases.back().small = s.inSmall;
+  }
+  cases.push_back({"foldBatchNorm", "conv3x3 5->7 then BN", foldCase, true});
   // IGEV's: spx heads 2-D 64→9 with bias, hourglass 3-D 48→32, 16→8 (and one width, odd
   // channel counts, views).
   const std::vector<TransposeSpec> transposed = {
@@ -240,7 +244,8 @@ std::vector<OpCase> convCases() {
     if (t.act != Act::None) name += " act" + std::to_string(static_cast<int>(t.act));
     if (t.bias) name += " +bias";
     if (t.views) name += " views";
-    cases.push_back({"ConvTranspose2x", name, [t](ocl::Runtime& rt, std::mt19937& rng) { return transposeCase(t, rt, rng); }});
+    cases.push_back({"ConvTranspose2x", name, [t](ocl::Runtime& rt, std::mt19937& rng) { return transposeCase(t, rt, rng); },
+                     t.x[1] < 64});
   }
   return cases;
 }

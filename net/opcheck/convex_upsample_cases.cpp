@@ -56,7 +56,7 @@ std::vector<OpCase> convexUpsampleCases() {
                      ops::contextUpsample(rt.queue(0), dd.view, dm.view, out.view, 4, 4.f);
                      return compare(toHost(rt.queue(0), out.wide), embedChannels(ref::contextUpsample(d, m, 4, 4.f), 1, 3));
                    }});
-  return cases;
+  return allSmall(std::move(cases));
 }
 
 }  // namespace bidacl::opcheck

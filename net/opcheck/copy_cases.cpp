@@ -85,7 +85,7 @@ std::vector<OpCase> copyCases() {
                      auto b = inp.check(rt.queue(0), ref::affine(ref::channelSlice(f, 4, 4), 1, 0, ops::Act::ReLU));
                      return b.maxError > a.maxError ? b : a;
                    }});
-  return cases;
+  return allSmall(std::move(cases));
 }
 
 }  // namespace bidacl::opcheck

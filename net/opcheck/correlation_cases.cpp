@@ -51,7 +51,8 @@ void addLocalCases(std::vector<OpCase>& cases) {
                          ocl::Tensor dl = toDevice(rt, l), dr = toDevice(rt, r), out(rt, os);
                          ops::localCorrelation(rt.queue(0), dl, dr, out, window);
                          return compare(toHost(rt.queue(0), out), ref::localCorrelation(l, r, window));
-                       }});
+                       },
+                       s.left[1] < 100});
       for (int64_t dc : {1, 2})
         cases.push_back({"warpLocalCorrelation", name + " disp channels " + std::to_string(dc),
                          [s, rs, os, window, dc](ocl::Runtime& rt, std::mt19937& rng) {
@@ -60,7 +61,8 @@ void addLocalCases(std::vector<OpCase>& cases) {
                            ocl::Tensor dl = toDevice(rt, l), dr = toDevice(rt, r), dd = toDevice(rt, d), out(rt, os);
                            ops::warpLocalCorrelation(rt.queue(0), dl, dr, dd, out, window);
                            return compare(toHost(rt.queue(0), out), ref::warpLocalCorrelation(l, r, d, window));
-                         }});
+                         },
+                         s.left[1] < 100});
     }
   // Smooth disparities over rows of several 16-pixel blocks: the fused op's shifted-load
   // sampling path (the awkward disparities above take its per-lane path).
@@ -73,7 +75,8 @@ void addLocalCases(std::vector<OpCase>& cases) {
            ocl::Tensor dl = toDevice(rt, l), dr = toDevice(rt, r), dd = toDevice(rt, d), out(rt, {2, 18, 5, 70});
            ops::warpLocalCorrelation(rt.queue(0), dl, dr, dd, out, window);
            return compare(toHost(rt.queue(0), out), ref::warpLocalCorrelation(l, r, d, window));
-         }});
+         },
+         true});
   // The fused op against its two-pass form on the device (warpHorizontal + localCorrelation),
   // all tensors views: left = channels 2.. of a wider map, out = channels 27..53 of 60.
   cases.push_back(
@@ -92,7 +95,8 @@ void addLocalCases(std::vector<OpCase>& cases) {
          return worse(
              compare(fused, embedChannels(toHost(q, twoPass), 27, 60)),
              compare(fused, embedChannels(ref::warpLocalCorrelation(l, r, d, ops::CorrWindow::Box3x3), 27, 60)));
-       }});
+       },
+       true});
 }
 
 void addPyramidCases(std::vector<OpCase>& cases) {
@@ -125,7 +129,8 @@ void addPyramidCases(std::vector<OpCase>& cases) {
              return worse(
                  worse(compare(levelsToHost(rt, pyr.levels), flatten(ref)), compare(toHost(q, out.wide), lookup)),
                  compare(toHost(q, direct.wide), lookup));
-           }});
+           },
+           s.f1[1] == 3 && !seaRaft});
   }
   // The encoders run on both images as one batch: f1 and f2 are item views of one
   // tensor, here additionally channel views of a wider one.
@@ -144,7 +149,8 @@ void addPyramidCases(std::vector<OpCase>& cases) {
                      const auto expect = ref::corrLookup(ref::raftPyramid(h1, h2, 3), flow, 6, 11);
                      return worse(compare(toHost(q, out.channels(0, 243)), expect),
                                   compare(toHost(q, direct.channels(0, 243)), expect));
-                   }});
+                   },
+                   true});
   cases.push_back(
       {"rowLookup", "left, right views of one batched feature map", [](ocl::Runtime& rt, std::mt19937& rng) {
          auto f = features(rng, {2, 5, 4, 19});
@@ -157,7 +163,8 @@ void addPyramidCases(std::vector<OpCase>& cases) {
          auto& q = rt.queue(0);
          ops::rowLookup(q, ops::rowPyramid(q, wide.view.items(0, 1), wide.view.items(1, 1), 4), df, out);
          return compare(toHost(q, out), ref::rowLookup(ref::rowPyramid(hl, hr, 4), flow));
-       }});
+       },
+       true});
   struct RowSize {
     ocl::Shape left;
     int64_t w2;
@@ -178,7 +185,8 @@ void addPyramidCases(std::vector<OpCase>& cases) {
                        const auto ref = ref::rowPyramid(l, r, 4);
                        return worse(compare(levelsToHost(rt, pyr.levels), flatten(ref)),
                                     compare(toHost(q, out.wide), embedChannels(ref::rowLookup(ref, flow), 1, 40)));
-                     }});
+                     },
+                     s.left[1] == 2});
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ std::vector<OpCase> costVolumeCases() {
                        return compare(toHost(q, out.wide),
                                       embedChannels(ref::geoEncoding(g, l, r, disp, 2), 1, channels + 2));
                      }});
-  return cases;
+  return allSmall(std::move(cases));
 }
 
 }  // namespace bidacl::opcheck

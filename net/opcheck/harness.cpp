@@ -1,18 +1,74 @@
 #include "net/opcheck/harness.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <set>
+#include <stdexcept>
 
 namespace bidacl::opcheck {
 
 std::vector<OpCase> allCases() {
   std::vector<OpCase> all;
   for (auto* list : {&elementwiseCases, &convCases, &warpCases, &correlationCases, &convexUpsampleCases, &normCases,
-                     &poolCases, &resizeCases, &padCases, &softmaxCases, &copyCases, &alignmentFilterCases,
-                     &costVolumeCases}) {
+                     &poolCases, &resizeCases, &padCases, &softmaxCases, &copyCases, &costVolumeCases}) {
     auto cases = (*list)();
     all.insert(all.end(), cases.begin(), cases.end());
   }
   return all;
+}
+
+SizeClass parseSizeClass(const std::string& name) {
+  if (name == "small") return SizeClass::Small;
+  if (name == "full") return SizeClass::Full;
+  throw std::invalid_argument("size class '" + name + "': expected small or full");
+}
+
+std::vector<OpCase> selectCases(const std::vector<OpCase>& all, const std::vector<std::string>& opFilters,
+                                SizeClass size) {
+  std::set<std::string> ops;
+  for (const auto& c : all) ops.insert(c.op);
+  auto contains = [](const std::string& op, const std::string& filter) { return op.find(filter) != std::string::npos; };
+  for (const auto& f : opFilters)
+    if (std::none_of(ops.begin(), ops.end(), [&](const std::string& op) { return contains(op, f); })) {
+      std::string names;
+      for (const auto& o : ops) names += (names.empty() ? "" : ", ") + o;
+      throw std::invalid_argument("no op name contains '" + f + "'; the ops are: " + names);
+    }
+  std::vector<OpCase> chosen;
+  for (const auto& c : all)
+    if ((size == SizeClass::Full || c.small) &&
+        (opFilters.empty() ||
+         std::any_of(opFilters.begin(), opFilters.end(), [&](const std::string& f) { return contains(c.op, f); })))
+      chosen.push_back(c);
+  return chosen;
+}
+
+namespace {
+// FNV-1a: a hash that is the same on every platform and standard library.
+uint32_t fnv1a(const std::string& s, uint32_t h = 2166136261u) {
+  for (unsigned char ch : s) h = (h ^ ch) * 16777619u;
+  return h;
+}
+}  // namespace
+
+CaseRun runCase(const OpCase& c, ocl::Runtime& rt, unsigned seed) {
+  std::mt19937 rng(fnv1a(c.op + "\n" + c.name, fnv1a(std::to_string(seed))));
+  CaseRun out;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    out.result = c.run(rt, rng);
+  } catch (const std::exception& e) {
+    out.result.maxError = INFINITY;
+    out.result.detail = e.what();
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+std::vector<OpCase> allSmall(std::vector<OpCase> cases) {
+  for (auto& c : cases) c.small = true;
+  return cases;
 }
 
 HostTensor randomHost(std::mt19937& rng, ocl::Shape shape, float lo, float hi) {

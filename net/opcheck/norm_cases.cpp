@@ -95,7 +95,7 @@ std::vector<OpCase> normCases() {
                      const auto once = ref::layerNormChannels(x, w, b);
                      return out.check(rt.queue(0), ref::layerNormChannels(once, w, b));
                    }});
-  return cases;
+  return allSmall(std::move(cases));
 }
 
 }  // namespace bidacl::opcheck

@@ -57,7 +57,7 @@ std::vector<OpCase> padCases() {
                      ops::crop(rt.queue(0), toDeviceView(rt, rng, x, 0, 1), out.view, 6, 3);
                      return out.check(rt.queue(0), ref::crop(x, 6, 3, 4, 9));
                    }});
-  return cases;
+  return allSmall(std::move(cases));
 }
 
 }  // namespace bidacl::opcheck

@@ -38,7 +38,7 @@ std::vector<OpCase> poolCases() {
                      ops::avgPool(rt.queue(0), toDeviceView(rt, rng, x, 1, 3), out.view, gru);
                      return out.check(rt.queue(0), ref::avgPool(x, gru));
                    }});
-  return cases;
+  return allSmall(std::move(cases));
 }
 
 }  // namespace bidacl::opcheck

@@ -62,7 +62,7 @@ std::vector<OpCase> resizeCases() {
                      ops::resizeBilinear(rt.queue(0), toDeviceView(rt, rng, x, 0, 2), out.view, true, -0.5f);
                      return out.check(rt.queue(0), ref::resizeBilinear(x, 12, 5, true, 0, -0.5));
                    }});
-  return cases;
+  return allSmall(std::move(cases));
 }
 
 }  // namespace bidacl::opcheck

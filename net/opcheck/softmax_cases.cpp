@@ -29,7 +29,7 @@ std::vector<OpCase> softmaxCases() {
                        ops::disparityRegression(rt.queue(0), toDevice(rt, x), out);
                        return compare(toHost(rt.queue(0), out), ref::disparityRegression(x));
                      }});
-  return cases;
+  return allSmall(std::move(cases));
 }
 
 }  // namespace bidacl::opcheck

@@ -23,6 +23,8 @@ std::vector<OpCase> warpCases() {
                        ops::warp(rt.queue(0), dx, df, out);
                        return compare(toHost(rt.queue(0), out), ref::warp(x, f));
                      }});
+    const bool small = s.x[1] < 40;
+    cases.back().small = small;
     for (int64_t dc : {1, 2})
       cases.push_back({"warpHorizontal", name + " disp channels " + std::to_string(dc),
                        [s, fs, dc](ocl::Runtime& rt, std::mt19937& rng) {
@@ -30,7 +32,8 @@ std::vector<OpCase> warpCases() {
                          ocl::Tensor dx = toDevice(rt, x), dd = toDevice(rt, d), out(rt, s.x);
                          ops::warpHorizontal(rt.queue(0), dx, dd, out);
                          return compare(toHost(rt.queue(0), out), ref::warpHorizontal(x, d));
-                       }});
+                       },
+                       small});
   }
   // Smooth fields on rows of several 16-pixel blocks: the explicitly vectorised horizontal
   // warp's shifted-load path (the awkward flows above take its per-lane path), with
@@ -43,14 +46,16 @@ std::vector<OpCase> warpCases() {
                        ocl::Tensor dx = toDevice(rt, x), dd = toDevice(rt, d), out(rt, xs);
                        ops::warpHorizontal(rt.queue(0), dx, dd, out);
                        return compare(toHost(rt.queue(0), out), ref::warpHorizontal(x, d));
-                     }});
+                     },
+                     true});
   cases.push_back({"warp", "smooth flow", [](ocl::Runtime& rt, std::mt19937& rng) {
                      const ocl::Shape xs = {2, 3, 21, 45};
                      auto x = randomHost(rng, xs), f = smoothField(rng, {2, 2, 21, 45}, 10.f, 0.2f, 0.5f);
                      ocl::Tensor dx = toDevice(rt, x), df = toDevice(rt, f), out(rt, xs);
                      ops::warp(rt.queue(0), dx, df, out);
                      return compare(toHost(rt.queue(0), out), ref::warp(x, f));
-                   }});
+                   },
+                   true});
   // Views everywhere: x = channels 1..3 of 6, flow = channels 2..3 of 5, out = channels
   // 4..6 of 9 (the untouched channels of out's parent must keep their values).
   for (bool horizontal : {false, true})
@@ -66,7 +71,8 @@ std::vector<OpCase> warpCases() {
                          ops::warp(rt.queue(0), dx.view, df.view, out.view);
                        const auto expect = horizontal ? ref::warpHorizontal(x, f) : ref::warp(x, f);
                        return compare(toHost(rt.queue(0), out.wide), embedChannels(expect, 4, 9));
-                     }});
+                     },
+                     true});
   return cases;
 }
 

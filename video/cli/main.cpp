@@ -7,9 +7,11 @@
 namespace bidacl::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {demoCommand(),    runCommand(),     stabilizeCommand(), flowCommand(),
-                                             evalCommand(),    synthCommand(),   inspectCommand(),   devicesCommand(),
-                                             selftestCommand()};
+  static const std::vector<Command> all = {
+#if BIDACL_VIDEO  // else the engine alone (BIDACL_VIDEO=OFF): no video layer, no OpenCV
+      demoCommand(), runCommand(), stabilizeCommand(), flowCommand(), evalCommand(), synthCommand(),
+#endif
+      inspectCommand(), devicesCommand(), selftestCommand()};
   return all;
 }
 

@@ -1,3 +1,5 @@
+#include "video/filter/alignment_filter_cases.h"
+
 #include "net/opcheck/harness.h"
 #include "video/filter/alignment_filter.h"
 #include "video/filter/alignment_filter_reference.h"
@@ -47,6 +49,13 @@ std::vector<OpCase> alignmentFilterCases() {
                        return a.maxError > b.maxError ? a : b;
                      }});
   }
+  return allSmall(std::move(cases));
+}
+
+std::vector<OpCase> allCasesWithVideo() {
+  auto cases = allCases();
+  const auto filter = alignmentFilterCases();
+  cases.insert(cases.end(), filter.begin(), filter.end());
   return cases;
 }
 
