@@ -140,7 +140,8 @@ std::vector<OpCase> convTiledCases() {
   std::vector<OpCase> cases;
   for (const TiledSpec& s : specs)
     cases.push_back({s.x.size() == 5 ? "Conv3dTiled" : "Conv2dTiled", describe(s),
-                     [s](ocl::Runtime& rt, std::mt19937& rng) { return runTiled(s, rt, rng); }});
+                     [s](ocl::Runtime& rt, std::mt19937& rng) { return runTiled(s, rt, rng); },
+                     /*small=*/true});
   return cases;
 }
 
