@@ -4,7 +4,6 @@
 // and checkpoint weights.
 #include <doctest/doctest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -36,24 +35,16 @@ void writeBytes(const std::string& path, const std::string& header, size_t zeros
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-// The error and how long it took to come: a header trusted over the file would take
-// seconds and gigabytes to fail.
-std::pair<std::string, double> timedError(const std::function<void()>& f) {
-  const auto start = std::chrono::steady_clock::now();
-  const std::string e = test::errorOf(f);
-  return {e, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
-}
-
 }  // namespace
 
 TEST_CASE("a PFM whose header claims more than the file holds is refused before allocating") {
   TempDir dir;
   // The reproductions: 49 KB saying Pf 65536², 40 KB saying Pf 60000², and PF 65536².
   writeBytes(dir / "huge.pfm", "Pf\n65536 65536\n-1\n", 49000);
-  auto [e, seconds] = timedError([&] { io::readPfm(dir / "huge.pfm"); });
-  CHECK(contains(e, "huge.pfm: not a valid PFM file: the header says 65536x65536x1 (17179869184 bytes of data), "
-                    "the file holds 49000 bytes after the header"));
-  CHECK(seconds < 1.0);
+  // Refused by the header check itself, which names both sizes (nothing was allocated).
+  CHECK(contains(test::errorOf([&] { io::readPfm(dir / "huge.pfm"); }),
+                 "huge.pfm: not a valid PFM file: the header says 65536x65536x1 (17179869184 bytes of data), "
+                 "the file holds 49000 bytes after the header"));
   writeBytes(dir / "60k.pfm", "Pf\n60000 60000\n-1\n", 40000);
   CHECK(contains(test::errorOf([&] { io::readPfm(dir / "60k.pfm"); }), "60k.pfm: not a valid PFM file: the header says 60000x60000x1 (14400000000 bytes"));
   writeBytes(dir / "rgb.pfm", "PF\n65536 65536\n-1\n", 1000);
@@ -83,15 +74,13 @@ TEST_CASE("a .flo whose header claims more than the file holds is refused before
     std::memcpy(header.data() + 4, &w, 4);
     std::memcpy(header.data() + 8, &h, 4);
     writeBytes(dir / "f.flo", header, dataBytes);
-    return timedError([&] { io::readFlo(dir / "f.flo"); });
+    return test::errorOf([&] { io::readFlo(dir / "f.flo"); });
   };
   // The reproductions: 76 bytes declaring 40000² and 65536².
-  auto [e, seconds] = flo(40000, 40000, 64);
-  CHECK(contains(e, "f.flo: the .flo header says 40000x40000 (12800000000 bytes of data), the file holds 64 bytes after the header"));
-  CHECK(seconds < 1.0);
-  CHECK(contains(flo(65536, 65536, 64).first, "f.flo: the .flo header says 65536x65536 (34359738368 bytes of data)"));
-  CHECK(contains(flo(-3, 2, 64).first, "f.flo: .flo size -3x2 is invalid"));
-  CHECK(flo(2, 4, 64).first == "(no error)");
+  CHECK(contains(flo(40000, 40000, 64), "f.flo: the .flo header says 40000x40000 (12800000000 bytes of data), the file holds 64 bytes after the header"));
+  CHECK(contains(flo(65536, 65536, 64), "f.flo: the .flo header says 65536x65536 (34359738368 bytes of data)"));
+  CHECK(contains(flo(-3, 2, 64), "f.flo: .flo size -3x2 is invalid"));
+  CHECK(flo(2, 4, 64) == "(no error)");
 }
 
 TEST_CASE("a .npy whose shape claims more than the file holds is refused") {

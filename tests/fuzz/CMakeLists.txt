@@ -29,8 +29,9 @@ function(bidacl_fuzz name)
   set(bin ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name})
   file(GLOB_RECURSE headers ${CMAKE_SOURCE_DIR}/video/io/*.h ${CMAKE_SOURCE_DIR}/video/datasets/*.h
        ${CMAKE_SOURCE_DIR}/net/checkpoint/*.h)
+  list(TRANSFORM OpenCV_INCLUDE_DIRS PREPEND -isystem OUTPUT_VARIABLE opencv_includes)
   add_custom_command(OUTPUT ${bin}
-    COMMAND ${BIDACL_CLANGXX} ${fuzz_flags} -I${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp
+    COMMAND ${BIDACL_CLANGXX} ${fuzz_flags} -I${CMAKE_SOURCE_DIR} ${opencv_includes} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp
             ${F_SOURCES} $<TARGET_FILE:bidacl_core> ${F_LIBS} -o ${bin}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp ${F_SOURCES} ${headers} bidacl_core
     COMMENT "Building fuzz_${name} with clang libFuzzer" VERBATIM)
