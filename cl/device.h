@@ -11,7 +11,7 @@ struct DeviceInfo {
   int deviceIndex = 0;
   std::string platform;
   std::string name;
-  std::string type;  // "GPU", "CPU", "accelerator", "other"
+  std::string type;  // "GPU", "CPU", "accelerator", "other"; a Runtime's: what its ops plan for
   std::string driver;
   std::string openclC;
   unsigned computeUnits = 0;
@@ -26,8 +26,9 @@ struct DeviceInfo {
 std::vector<DeviceInfo> listDevices();
 
 // Picks a device. selector: "" = BIDACL_DEVICE from the environment, else the default
-// (first GPU, else the first device); "P:D" = platform P, device D; anything else =
-// a case-insensitive substring of the device or platform name.
+// (first GPU, else the first CPU device, never a simulator: cl/device_choice.h); "P:D" =
+// platform P, device D; anything else = a case-insensitive substring of the device or
+// platform name.
 DeviceInfo selectDevice(const std::string& selector = "");
 
 }  // namespace bidacl::ocl

@@ -38,9 +38,6 @@ void Kernel::setArg(cl_uint index, size_t size, const void* value) const {
   return event;
 }
 
-// BIDACL_PLAN_AS=GPU (or CPU) in the environment when a Runtime is made sets the device
-// type its ops choose their plans for, held as device().type: the GPU plans then run on
-// a CPU driver, to be checked there against the CPU plans.
 Runtime::Runtime(const std::string& selector, int queues) : device_(selectDevice(selector)) {
   if (const char* plans = std::getenv("BIDACL_PLAN_AS"); plans && *plans) {
     if (std::string(plans) != "GPU" && std::string(plans) != "CPU")

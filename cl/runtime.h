@@ -105,6 +105,9 @@ class Kernel {
 };
 
 // The device, its context, a few in-order queues, the program cache and the buffer pool.
+// BIDACL_PLAN_AS=GPU (or CPU) in the environment when a Runtime is made sets the device
+// type its ops choose their plans for, held as device().type: the GPU plans then run on
+// a CPU driver, to be checked there against the CPU plans.
 class Runtime {
  public:
   explicit Runtime(const std::string& selector = "", int queues = 3);

@@ -210,7 +210,7 @@ std::vector<OpCase> convCases() {
       Spec({2, 5, 6, 21}, {17, 5, 3, 3}, Act::ReLU).res().view().force(plan(P::Generic, 1, 1, 1, 8)),
       Spec({1, 6, 13, 29}, {21, 6, 3, 3}).res().force(plan(P::Direct, 16, 16, 2, 4)),
       Spec({1, 6, 13, 45}, {21, 6, 3, 3}, Act::ReLU).s(2).force(plan(P::Direct, 8, 4, 4, 2, false)),
-      Spec({2, 3, 11, 15}, {9, 3, 7, 7}, Act::ReLU).s(2).res().view().force(plan(P::Direct, 1, 8, 1, 16, false)).small(),
+      Spec({2, 3, 11, 15}, {9, 3, 7, 7}, Act::ReLU).s(2).res().view().force(plan(P::Direct, 1, 8, 1, 16, false)),
       Spec({1, 5, 9, 23}, {5, 1, 7, 7}).g(5).force(plan(P::Depthwise, 4, 1, 2, 8)),
       // 3-D: the GRU's separable kernels, the flow head's 3×3×3, a pointwise one.
       Spec({1, 5, 3, 5, 45}, {7, 5, 1, 1, 15}, Act::GELU),
@@ -245,7 +245,7 @@ std::vector<OpCase> convCases() {
     if (t.bias) name += " +bias";
     if (t.views) name += " views";
     cases.push_back({"ConvTranspose2x", name, [t](ocl::Runtime& rt, std::mt19937& rng) { return transposeCase(t, rt, rng); },
-                     t.x[1] < 64});
+                     t.outChannels < 16});
   }
   return cases;
 }

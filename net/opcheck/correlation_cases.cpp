@@ -76,7 +76,7 @@ void addLocalCases(std::vector<OpCase>& cases) {
            ops::warpLocalCorrelation(rt.queue(0), dl, dr, dd, out, window);
            return compare(toHost(rt.queue(0), out), ref::warpLocalCorrelation(l, r, d, window));
          },
-         true});
+         window == ops::CorrWindow::Row1x9});
   // The fused op against its two-pass form on the device (warpHorizontal + localCorrelation),
   // all tensors views: left = channels 2.. of a wider map, out = channels 27..53 of 60.
   cases.push_back(
@@ -95,8 +95,7 @@ void addLocalCases(std::vector<OpCase>& cases) {
          return worse(
              compare(fused, embedChannels(toHost(q, twoPass), 27, 60)),
              compare(fused, embedChannels(ref::warpLocalCorrelation(l, r, d, ops::CorrWindow::Box3x3), 27, 60)));
-       },
-       true});
+       }});
 }
 
 void addPyramidCases(std::vector<OpCase>& cases) {
@@ -129,8 +128,7 @@ void addPyramidCases(std::vector<OpCase>& cases) {
              return worse(
                  worse(compare(levelsToHost(rt, pyr.levels), flatten(ref)), compare(toHost(q, out.wide), lookup)),
                  compare(toHost(q, direct.wide), lookup));
-           },
-           s.f1[1] == 3 && !seaRaft});
+           }});
   }
   // The encoders run on both images as one batch: f1 and f2 are item views of one
   // tensor, here additionally channel views of a wider one.
