@@ -28,14 +28,24 @@ namespace {
 
 using Optional = std::optional<int>;
 
-// --iters and --window as the command line checks them; unset is the method's default.
-int itersSetting(Optional iters) {
-  if (iters && *iters < 1) throw std::invalid_argument("--iters must be at least 1, got " + std::to_string(*iters));
+// --iters, --window and the weight options as the command line's option tables check them
+// (video/cli/network_options.cpp), with the same messages; unset is the method's default.
+int itersSetting(const std::string& command, Optional iters) {
+  if (iters && (*iters < 1 || *iters > 1000))
+    throw std::invalid_argument(command + ": --iters: got '" + std::to_string(*iters) + "', expected an integer in [1, 1000]");
   return iters.value_or(0);
 }
 
-pipeline::WeightChoice weightChoice(const std::optional<std::string>& file, bool deterministic, bool nonStrict,
-                                    const char* option) {
+int windowSetting(const std::string& command, Optional window) {
+  if (window && (*window < 0 || *window > 100000))
+    throw std::invalid_argument(command + ": --window: got '" + std::to_string(*window) +
+                                "', expected an integer in [0, 100000]");
+  return window.value_or(-1);
+}
+
+pipeline::WeightChoice weightChoice(const std::string& command, const std::optional<std::string>& file,
+                                    bool deterministic, bool nonStrict, const char* option) {
+  if (file && deterministic) throw std::invalid_argument(command + ": " + option + " excludes --deterministic-weights");
   return {file.value_or(""), deterministic, !nonStrict, option};
 }
 
@@ -55,11 +65,10 @@ py::object run(const py::object& left, const py::object& right, const std::strin
   pipeline::RunSettings s;
   s.method = method;
   pipeline::checkMethod(method);
-  s.network.weights = weightChoice(weights, deterministicWeights, nonStrict, "--weights");
-  s.network.stabilizerWeights = weightChoice(stabilizerWeights, deterministicWeights, nonStrict, "--stabilizer-weights");
-  s.network.iters = itersSetting(iters);
-  if (window && *window < 0) throw std::invalid_argument("--window must be 0 or more, got " + std::to_string(*window));
-  s.network.window = window.value_or(-1);
+  s.network.weights = weightChoice("run", weights, deterministicWeights, nonStrict, "--weights");
+  s.network.stabilizerWeights = weightChoice("run", stabilizerWeights, deterministicWeights, nonStrict, "--stabilizer-weights");
+  s.network.iters = itersSetting("run", iters);
+  s.network.window = windowSetting("run", window);
   s.chunk = chunk;
   s.lookahead = lookahead;
   s.causal = causal;
@@ -124,7 +133,7 @@ py::array_t<float> stabilize(const py::object& left, const py::object& disparity
                                 {}};
   };
   callbacks.retrying = [&](const std::string& note) { relay.warn(note); };
-  const pipeline::StabilizeSettings settings{weightChoice(weights, deterministicWeights, nonStrict, "--weights"), window};
+  const pipeline::StabilizeSettings settings{weightChoice("stabilize", weights, deterministicWeights, nonStrict, "--weights"), window};
   relay.call([&] {
     RuntimeLease lease(device, maxMemory);
     pipeline::runStabilizer(lease.runtime(), T, H, W, load, settings, callbacks);
@@ -139,8 +148,8 @@ py::tuple flow(const py::object& left, const std::string& method, const std::opt
   const auto images = frameArray(left, "left", keep);
   images.check();
   const int T = images.frames, H = images.height, W = images.width;
-  const pipeline::FlowSettings settings{method, weightChoice(weights, deterministicWeights, nonStrict, "--weights"),
-                                        itersSetting(iters)};
+  const pipeline::FlowSettings settings{method, weightChoice("flow", weights, deterministicWeights, nonStrict, "--weights"),
+                                        itersSetting("flow", iters)};
   const pipeline::FrameLoader load = [&](int f) { return pipeline::LoadedFrame{images.frame(f), {}, {}}; };
   auto ahead = resultArray(T - 1, H, W, 2), behind = resultArray(T - 1, H, W, 2);
   float* const a = ahead.mutable_data();
@@ -210,7 +219,7 @@ py::dict metrics(const py::object& left, const py::object& disparity, const py::
     if (flowName == "raft") {
       RuntimeLease lease(device, std::nullopt);
       const auto raft = pipeline::loadNetwork<net::Raft>(
-          lease.runtime(), weightChoice(flowWeights, deterministicWeights, false, "--metric-flow-weights"), "raft");
+          lease.runtime(), weightChoice("eval", flowWeights, deterministicWeights, false, "--metric-flow-weights"), "raft");
       metrics::RaftFlowSource byRaft(lease.runtime(), *raft);
       result = metrics::evaluateSequence(sequence, byRaft, byRaft);
     } else {

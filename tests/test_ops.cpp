@@ -29,10 +29,10 @@ TEST_CASE("the small size class reaches every op; an unknown op is refused with 
   CHECK(small == ops);
   CHECK_THROWS_WITH_AS(opcheck::selectCases(all, {"warp", "noSuchOp"}, opcheck::SizeClass::Full),
                        doctest::Contains("warpHorizontal"), std::invalid_argument);
-  const auto two = opcheck::selectCases(all, {"warpHorizontal", "Conv3d"}, opcheck::SizeClass::Full);
+  const auto two = opcheck::selectCases(all, {"warpHorizontal", "Conv3dTiled"}, opcheck::SizeClass::Full);
   std::set<std::string> twoOps;
   for (const auto& c : two) twoOps.insert(c.op);
-  CHECK(twoOps == std::set<std::string>{"warpHorizontal", "Conv3d"});
+  CHECK(twoOps == std::set<std::string>{"warpHorizontal", "Conv3dTiled"});
 }
 
 TEST_CASE("a case's inputs depend on its name and the seed, not on the cases run before it") {

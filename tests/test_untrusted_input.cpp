@@ -186,9 +186,9 @@ TEST_CASE("Dynamic Replica annotations: out-of-order frames are sorted and flagg
   std::string bad = inOrder;
   bad.replace(bad.find("\"frame_number\":0"), 16, "\"frame_number\":1e30");
   CHECK(contains(test::errorOf([&] { datasets::parseDynamicReplicaAnnotations(bad, "a.jgz", "split"); }),
-                 "a.jgz: annotation 0.frame_number: expected a whole number in [0, 1000000000], got"));
+                 "a.jgz: annotation 0.frame_number: expected an integer from 0 to 2147483647"));
   bad = inOrder;
   bad.replace(bad.find("[4,6]"), 5, "[4,-6]");
   CHECK(contains(test::errorOf([&] { datasets::parseDynamicReplicaAnnotations(bad, "a.jgz", "split"); }),
-                 "a.jgz: annotation 0.image.size: expected a whole number in [1, 65536]"));
+                 "a.jgz: annotation 0.image.size: expected an integer from 1 to 65536"));
 }

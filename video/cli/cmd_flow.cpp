@@ -39,7 +39,6 @@ int run(const std::vector<std::string>& argv) {
     throw std::invalid_argument("--method '" + method + "' is not a flow method (searaft, raft)");
   checkOutputPaths(args, inputPaths(args));
   const int iters = args.has("iters") ? args.getInt("iters") : 0;
-  if (args.has("iters") && iters < 1) throw std::invalid_argument("--iters must be at least 1, got " + args.get("iters"));
   const auto frames = io::listFrames(args.get("left"));
   const int T = static_cast<int>(frames.size());
   if (T < 2) throw std::runtime_error(args.get("left") + " holds " + std::to_string(T) + " frame; optical flow needs at least 2");

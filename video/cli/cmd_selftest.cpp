@@ -13,9 +13,9 @@ namespace {
 
 const std::vector<Option> kOptions = {
     {"device", true, "", "OpenCL device: 'P:D' or part of its name (default: BIDACL_DEVICE, first GPU, first CPU; Oclgrind only by name)"},
-    {"op", true, "", "check only the ops whose name contains this (repeatable)"},
+    {"op", true, "", "check only the ops whose name contains this (repeatable)", {}, {}, {}, /*repeatable=*/true},
     {"size", true, "full", "full, or small: fewer, smaller cases that still reach every kernel and plan (simulators)"},
-    {"seed", true, "1", "seed of the random inputs (each case's own inputs also depend on its name)"},
+    {"seed", true, "1", "seed of the random inputs (each case's own inputs also depend on its name)", integer(0, 4294967295.0)},
 };
 
 // The engine's op cases and, where the video layer is built, its own.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -34,13 +35,11 @@ class Reader {
     if (!std::isfinite(x)) fail(where, "expected a finite number");
     return x;
   }
-  // A whole number in [low, high], so that the conversion to int is defined.
-  int integer(const Json& v, double low, double high, const std::string& where) const {
-    const double x = number(v, where);
-    if (x != std::floor(x) || x < low || x > high)
-      fail(where, "expected a whole number in [" + std::to_string(static_cast<long>(low)) + ", " +
-                      std::to_string(static_cast<long>(high)) + "], got " + std::to_string(x));
-    return static_cast<int>(x);
+  // An integer in [low, high] written as one, so that the conversion to int is defined.
+  int integer(const Json& v, int low, int high, const std::string& where) const {
+    const auto n = checkpoint::jsonInteger(v, low, high);
+    if (!n) fail(where, "expected an integer from " + std::to_string(low) + " to " + std::to_string(high));
+    return static_cast<int>(*n);
   }
   std::vector<double> numbers(const Json& v, const char* name, size_t count, const std::string& where) const {
     const Json& m = member(v, name, where);
@@ -64,9 +63,9 @@ class Reader {
 
 DynamicReplicaFrame readFrame(const Reader& a, const Json& f, const std::filesystem::path& split,
                               const std::string& where) {
-  constexpr double kMaxSide = 1 << 16;
+  constexpr int kMaxSide = 1 << 16;
   DynamicReplicaFrame fa;
-  fa.number = a.integer(a.member(f, "frame_number", where), 0, 1e9, where + ".frame_number");
+  fa.number = a.integer(a.member(f, "frame_number", where), 0, std::numeric_limits<int>::max(), where + ".frame_number");
   const Json& image = a.member(f, "image", where);
   fa.image = (split / a.string(image, "path", where + ".image")).string();
   const Json& size = a.member(image, "size", where + ".image");
