@@ -48,9 +48,11 @@ if(BIDACL_VIDEO)
   target_include_directories(bidacl_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
   file(GLOB BIDACL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/video/cli/*.cpp)
 else()
-  # The commands that need only the engine.
-  set(BIDACL_CLI_SOURCES main.cpp args.cpp cmd_devices.cpp cmd_selftest.cpp cmd_inspect.cpp)
-  list(TRANSFORM BIDACL_CLI_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/video/cli/)
+  # The commands that need only the engine, with the two plain-C++ guards they use
+  # (interrupt clean-up, output paths).
+  set(BIDACL_CLI_SOURCES cli/main.cpp cli/args.cpp cli/cmd_devices.cpp cli/cmd_selftest.cpp cli/cmd_inspect.cpp
+                         io/interrupt.cpp io/output_guard.cpp)
+  list(TRANSFORM BIDACL_CLI_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/video/)
 endif()
 add_executable(bidacl ${BIDACL_CLI_SOURCES})
 # CLI11 (header-only) parses and checks the options; only video/cli/args.cpp includes it.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # bidacl on an accelerator machine, in one go: builds the engine alone (BIDACL_VIDEO=OFF:
-# a C++17 compiler, CMake, the OpenCL headers and ICD loader, zlib), runs `bidacl
+# a C++17 compiler, CMake, the OpenCL headers and ICD loader, zlib, and the header-only
+# nlohmann-json and CLI11), runs `bidacl
 # selftest` and times every network at 256×512 and 720p on the chosen device
 # (BIDACL_DEVICE, default the first GPU) and, where PyTorch with CUDA is importable, the
 # authors' release on the same frames; then prints one table. Sized to finish within 10
@@ -36,9 +37,10 @@ if ! ls /etc/OpenCL/vendors/*.icd > /dev/null 2>&1; then
        "(NVIDIA: the driver's OpenCL part, e.g. Debian's nvidia-opencl-icd; AMD: rocm-opencl; Intel: intel-opencl-icd)" >&2
   exit 1
 fi
-for h in CL/cl.h CL/opencl.hpp; do
-  if ! echo "#include <$h>" | ${CXX:-c++} -x c++ -fsyntax-only - 2> /dev/null; then
-    echo "device_check.sh: $h missing: apt-get install opencl-headers opencl-clhpp-headers ocl-icd-opencl-dev" >&2
+for h in CL/cl.h:"opencl-headers ocl-icd-opencl-dev" CL/opencl.hpp:opencl-clhpp-headers \
+         nlohmann/json.hpp:nlohmann-json3-dev CLI/CLI.hpp:libcli11-dev zlib.h:zlib1g-dev; do
+  if ! echo "#include <${h%%:*}>" | ${CXX:-c++} -std=c++17 -x c++ -fsyntax-only - 2> /dev/null; then
+    echo "device_check.sh: ${h%%:*} missing: apt-get install ${h#*:}" >&2
     exit 1
   fi
 done
