@@ -8,7 +8,8 @@
 # minutes on one GPU.
 #   bench/device_check.sh [--quick] [--sizes 256x512,720x1280] [--frames 4] [--iters N]
 #                         [--build DIR] [--baseline DIR]
-# --quick: the small selftest, 1 iteration, the first size only (checks the script on a CPU).
+# --quick: the small selftest, 2 iterations (BiDAStereo's least), the first size only (checks the
+# script on a CPU).
 # --baseline: the release and its environment (default: baseline/ beside this script if
 # it was copied there, else ../shared/baseline of the checkout).
 set -euo pipefail
@@ -17,7 +18,7 @@ root=$(dirname "$here")
 build=$root/build-engine sizes=256x512,720x1280 frames=4 iters="" selftest_size=full baseline=""
 while [ $# -gt 0 ]; do
   case $1 in
-    --quick) selftest_size=small iters=1 quick=1 ;;
+    --quick) selftest_size=small iters=2 quick=1 ;;
     --sizes) sizes=$2; shift ;;
     --frames) frames=$2; shift ;;
     --iters) iters=$2; shift ;;
@@ -57,7 +58,7 @@ tested=$(date +%s)
 
 bench_args=(--sizes "$sizes" --frames "$frames")
 [ -n "$iters" ] && bench_args+=(--iters "$iters")
-"$build/bench_networks" "${bench_args[@]}" > "$log/bidacl.txt"
+"$build/bench/bench_networks" "${bench_args[@]}" > "$log/bidacl.txt"
 device=$(head -n 1 "$log/bidacl.txt")
 benched=$(date +%s)
 
@@ -78,7 +79,9 @@ done_at=$(date +%s)
 echo "## bidacl device check"
 echo
 echo "- $device"
-echo "- selftest ($selftest_size): $selftest${failures:+; failing: $(grep '^FAIL' "$log/selftest.txt" | awk '{print $2}' | sort -u | tr '\n' ' ')}"
+failing=""
+[ "$failures" -gt 0 ] && failing="; failing: $(grep '^FAIL' "$log/selftest.txt" | awk '{print $2}' | sort -u | tr '\n' ' ')"
+echo "- selftest ($selftest_size): $selftest$failing"
 echo "- $release"
 echo "- time: build $((built - start)) s, selftest $((tested - built)) s, bidacl networks $((benched - tested)) s, release $((done_at - benched)) s"
 echo "- logs: $log"
@@ -86,7 +89,7 @@ echo
 echo "| network | size | iterations | frames | bidacl ms/frame | bidacl peak MB | release ms/frame | release peak MB |"
 echo "| --- | --- | --- | --- | ---: | ---: | ---: | ---: |"
 # bench_networks rows: network HxW iters frames ms peak; release rows: network HxW ms peak (or n/a why).
-awk 'NR == FNR { if (NF >= 4 && $2 ~ /x/) { k = $1 " " $2; r[k] = $3; p[k] = ($4 == "n/a") ? "" : $4 } next }
+awk 'FILENAME == ARGV[1] { if (NF >= 4 && $2 ~ /x/) { k = $1 " " $2; r[k] = $3; p[k] = ($4 == "n/a") ? "" : $4 } next }
      NF == 6 && $2 ~ /^[0-9]+x[0-9]+$/ {
        k = $1 " " $2
        printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, (k in r) ? r[k] : "–", (k in p && p[k] != "nan") ? p[k] : "–"
