@@ -26,6 +26,8 @@ struct TempDir {
   std::string operator/(const std::string& name) const { return (path / name).string(); }
 };
 
+// The bidacl tool built beside the tests.
+std::filesystem::path bidaclPath();
 // The bidacl tool built beside the tests, run with `args`; its stdout and stderr are kept
 // in `dir` (stdout.txt, stderr.txt) and returned with its exit code.
 struct ToolRun {

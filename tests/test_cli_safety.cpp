@@ -23,8 +23,6 @@ using namespace bidacl;
 
 namespace {
 
-fs::path bidaclBinary() { return fs::canonical("/proc/self/exe").parent_path().parent_path() / "bidacl"; }
-
 struct Fixture {
   test::TempDir dir;
   fs::path left, right;
@@ -60,7 +58,7 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
   const pid_t pid = fork();
   if (pid == 0) {
     std::vector<char*> argv;
-    const std::string tool = bidaclBinary().string();
+    const std::string tool = test::bidaclPath().string();
     argv.push_back(const_cast<char*>(tool.c_str()));
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);

@@ -28,8 +28,12 @@ std::string sharedPath(const std::string& name) {
   return "";
 }
 
+std::filesystem::path bidaclPath() {
+  return std::filesystem::canonical("/proc/self/exe").parent_path().parent_path() / "bidacl";
+}
+
 ToolRun runBidacl(const std::string& args, const std::filesystem::path& dir) {
-  const auto tool = std::filesystem::canonical("/proc/self/exe").parent_path().parent_path() / "bidacl";
+  const auto tool = bidaclPath();
   const std::string cmd =
       tool.string() + " " + args + " > " + (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
   const int status = std::system(cmd.c_str());

@@ -531,11 +531,10 @@ TEST_CASE("synth settings are checked with messages that say what is wrong") {
 namespace {
 
 // build/tests/test_synth → build/bidacl.
-fs::path bidaclBinary() { return fs::canonical("/proc/self/exe").parent_path().parent_path() / "bidacl"; }
 
 // Exit status and combined output of the tool.
 std::pair<int, std::string> runTool(const std::string& arguments) {
-  const std::string command = bidaclBinary().string() + " " + arguments + " 2>&1";
+  const std::string command = test::bidaclPath().string() + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
   std::string output;
@@ -548,7 +547,7 @@ std::pair<int, std::string> runTool(const std::string& arguments) {
 }  // namespace
 
 TEST_CASE("bidacl synth writes a loadable dataset and rejects bad arguments clearly") {
-  REQUIRE(fs::exists(bidaclBinary()));
+  REQUIRE(fs::exists(test::bidaclPath()));
   TempDir dir;
   const std::string out = dir / "cli";
   auto [code, output] = runTool("synth --out " + out + " --sequences 1 --frames 2 --size 16x24 --clean --seed 4");
