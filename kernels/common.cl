@@ -53,6 +53,22 @@ inline float activate(float x) {
   }
 }
 
+// activate_T(x): the epilogue on a whole vector of type T (PoCL's vector erf/exp/tanh
+// are SIMD; per-lane calls to activate() would not be). Same cases as activate().
+#define DEFINE_ACTIVATE(T)                                                       \
+  __attribute__((always_inline)) inline T activate_##T(T x) {                    \
+    switch (ACT) {                                                               \
+      case ACT_RELU: return fmax(x, (T)(0.0f));                                  \
+      case ACT_LEAKY01: return select(0.1f * x, x, x > (T)(0.0f));               \
+      case ACT_GELU: return 0.5f * x * (1.0f + erf(x * 0.70710678118654752f));   \
+      case ACT_SIGMOID: return 1.0f / (1.0f + exp(-x));                          \
+      case ACT_TANH: return tanh(x);                                             \
+      case ACT_RELU6: return fmin(fmax(x, (T)(0.0f)), (T)(6.0f));                \
+      case ACT_LEAKY001: return select(0.01f * x, x, x > (T)(0.0f));             \
+      default: return x;                                                         \
+    }                                                                            \
+  }
+
 // ---- Bilinear sampling with PyTorch grid_sample semantics (align_corners=True, zeros) ----
 // Each helper is defined for float (kernels PoCL vectorises across work-items) and for
 // float16 (explicitly vectorised kernels: 16 pixels per work-item), with the same

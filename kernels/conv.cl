@@ -17,6 +17,8 @@
 // OB_FAST: dimension 0 of the grid runs over output channel blocks (work-items that
 // follow each other read the same input), else over pixel blocks. PREFETCH: prefetch
 // that many floats past each row segment read (clang's __builtin_prefetch).
+// WEIGHT_ITEMS: each item n has weights of its own, packed as above, item after item
+// (the Winograd path's 36 matrix products, kernels/conv_winograd.cl).
 
 #ifndef VW
 #define VW 16
@@ -53,6 +55,9 @@
 #endif
 #ifndef OB_FAST
 #define OB_FAST 1
+#endif
+#ifndef WEIGHT_ITEMS
+#define WEIGHT_ITEMS 0
 #endif
 
 #define CAT_(a, b) a##b
@@ -110,20 +115,7 @@ __attribute__((always_inline)) inline void stage_segment(float seg[SEG], const _
   }
 }
 
-// The epilogue on a whole vector (PoCL's vector erf/exp/tanh are SIMD; per-lane calls
-// to common.cl's scalar activate() would not be). Same cases as activate().
-__attribute__((always_inline)) inline vec activate_vec(vec x) {
-  switch (ACT) {
-    case ACT_RELU: return fmax(x, (vec)(0.0f));
-    case ACT_LEAKY01: return select(0.1f * x, x, x > (vec)(0.0f));
-    case ACT_GELU: return 0.5f * x * (1.0f + erf(x * 0.70710678118654752f));
-    case ACT_SIGMOID: return 1.0f / (1.0f + exp(-x));
-    case ACT_TANH: return tanh(x);
-    case ACT_RELU6: return fmin(fmax(x, (vec)(0.0f)), (vec)(6.0f));
-    case ACT_LEAKY001: return select(0.01f * x, x, x > (vec)(0.0f));
-    default: return x;
-  }
-}
+DEFINE_ACTIVATE(vec)
 
 #if SW > 2 && VW > 1
 #error "conv_direct vectorises strides 1 and 2 only"
@@ -267,7 +259,7 @@ __kernel void conv_direct(CTENSOR(x), conv_images xi, CTENSOR(w), CTENSOR(bias),
     for (int j = 0; j < RB; ++j) acc[j][o] = (vec)(b);
   }
   const __global float* xn = PTR(x) + n * in_ns + (DEPTHWISE ? ob * in_cs : 0);
-  const __global float* wp = PTR(w) + ob * (CIN * KT * KH * KW * OB);
+  const __global float* wp = PTR(w) + ((WEIGHT_ITEMS ? n * nob : 0) + ob) * (CIN * KT * KH * KW * OB);
   const int xi0 = x0 * SW - pw, yi0 = y0 * SH - ph;
   const bool columnsIn = xi0 >= 0 && xi0 + SEG <= W;
   const bool rowsIn = yi0 >= 0 && yi0 + ROWS_IN <= H && t * ST - pt >= 0 && t * ST - pt + KT <= T;

@@ -119,8 +119,10 @@ CaseResult runCase(const Spec& s, ocl::Runtime& rt, std::mt19937& rng) {
   else
     c2->forward(rt.queue(0), dx, dOut, s.act, dr);
   placeChannels(expect, ref::conv3d(x, w, b, stride, pad, s.groups, s.act, s.residual ? &res : nullptr), oc0);
-  CaseResult r = compare(toHost(rt.queue(0), dOutWide), expect);
   const ConvPlan used = is3d ? c3->plan(s.x) : c2->plan(s.x);
+  // Winograd's transforms (coefficients up to 5 in Bᵀ and 8 in Aᵀ) scale the products'
+  // rounding by about ten: 4e-5 still fails any wrong tap, tile or channel by far.
+  CaseResult r = compare(toHost(rt.queue(0), dOutWide), expect, used.path == ConvPlan::Path::Winograd ? 4e-5 : 1e-5);
   r.detail = used.describe() + ": " + r.detail;
   return r;
 }
@@ -212,6 +214,15 @@ std::vector<OpCase> convCases() {
       Spec({1, 6, 13, 45}, {21, 6, 3, 3}, Act::ReLU).s(2).force(plan(P::Direct, 8, 4, 4, 2, false)),
       Spec({2, 3, 11, 15}, {9, 3, 7, 7}, Act::ReLU).s(2).res().view().force(plan(P::Direct, 1, 8, 1, 16, false)),
       Spec({1, 5, 9, 23}, {5, 1, 7, 7}).g(5).force(plan(P::Depthwise, 4, 1, 2, 8)),
+      // Winograd F(4×4, 3×3): whole and partial tiles, output channels that do not fill a
+      // block, views, batches, several chunks of tiles, (1,3,3) 3-D kernels, a forced plan.
+      Spec({1, 16, 8, 16}, {16, 16, 3, 3}).small(),
+      Spec({2, 20, 9, 37}, {24, 20, 3, 3}, Act::ReLU).res().view().small(),
+      Spec({1, 32, 5, 7}, {17, 32, 3, 3}, Act::Sigmoid),
+      Spec({1, 18, 1, 3}, {16, 18, 3, 3}),
+      Spec({2, 64, 60, 64}, {64, 64, 3, 3}, Act::ReLU).res(),
+      Spec({1, 16, 3, 6, 10}, {16, 16, 1, 3, 3}, Act::GELU).res().view(),
+      Spec({1, 3, 7, 9}, {5, 3, 3, 3}).force(plan(P::Winograd, 16, 8, 1, 1)).small(),
       // 3-D: the GRU's separable kernels, the flow head's 3×3×3, a pointwise one.
       Spec({1, 5, 3, 5, 45}, {7, 5, 1, 1, 15}, Act::GELU),
       Spec({2, 8, 4, 6, 13}, {4, 8, 1, 1, 5}, Act::Sigmoid),

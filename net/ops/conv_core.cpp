@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "net/ops/conv_tuner.h"
+#include "net/ops/conv_winograd.h"
 #include "net/ops/shape_check.h"
 
 namespace bidacl::ops {
@@ -47,7 +48,8 @@ std::string options(const ConvPlan& p, const ConvGeometry& g, Act act, bool resi
              " -DRM=" + std::to_string(p.tile.rm) + " -DRN=" + std::to_string(p.tile.rn) +
              " -DTK=" + std::to_string(kTiledDepth);
     case ConvPlan::Path::Direct:
-    case ConvPlan::Path::Depthwise: break;
+    case ConvPlan::Path::Depthwise:
+    case ConvPlan::Path::Winograd: break;
   }
   return s + " -DVW=" + std::to_string(p.vw) + " -DOB=" + std::to_string(p.ob) + " -DRB=" + std::to_string(p.rb) +
          sizes(g) + " -DDEPTHWISE=" + (p.path == ConvPlan::Path::Depthwise ? "1" : "0") +
@@ -62,7 +64,17 @@ int pow2AtLeast(int64_t v) {
   return p;
 }
 
-int packing(const ConvPlan& p) { return p.path == ConvPlan::Path::Direct ? p.ob : 0; }
+// The weight layout a plan reads, as a key: the direct path's output channel block,
+// the Winograd path's as a negative number, 0 for PyTorch's layout.
+int packing(const ConvPlan& p) {
+  if (p.path == ConvPlan::Path::Direct) return p.ob;
+  return p.path == ConvPlan::Path::Winograd ? -p.ob : 0;
+}
+
+std::vector<float> pack(const std::vector<float>& w, int key, int outChannels, int cin, int taps) {
+  if (key > 0) return packBlocked(w, outChannels, cin, taps, key);
+  return key < 0 ? winograd::transformWeights(w, outChannels, cin, -key) : w;
+}
 
 void validate(const ConvPlan& p, const ConvGeometry& g, int outChannels, int cin, const char* name) {
   const bool depthwise = g.groups > 1 && g.groups == outChannels && cin == 1;
@@ -73,6 +85,11 @@ void validate(const ConvPlan& p, const ConvGeometry& g, int outChannels, int cin
                   p.tile.workGroup() % p.tile.m == 0 && kTiledDepth * p.tile.m % p.tile.workGroup() == 0 &&
                   kTiledDepth * p.tile.n % p.tile.workGroup() == 0,
               name, "the tiled plan's tile does not divide its work-group: " + p.describe());
+      break;
+    case ConvPlan::Path::Winograd:
+      require(winograd::eligible({outChannels, cin, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw}) && g.pt == 0, name,
+              "the Winograd path takes ungrouped 3×3 stride-1 2-D convolutions");
+      require(p.vw >= 1 && p.ob >= 1, name, "empty block in plan");
       break;
     case ConvPlan::Path::Depthwise:
       require(depthwise && p.ob == 1, name, "the depthwise path needs groups = in = out channels and ob 1");
@@ -115,29 +132,32 @@ ConvCore::ConvCore(ocl::Runtime& rt, std::string op, int outChannels, int inChan
           "bias has " + std::to_string(bias.size()) + " values for " + std::to_string(outChannels) + " channels");
 
   const ConvShape shape{outChannels, cin_, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw};
-  if (forced || rt.device().type != "GPU") fixed_ = forced ? *forced : choosePlan(rt.device().type, shape);
+  // A forced path (BIDACL_CONV_TUNE) other than Winograd keeps every layer off it.
+  const TuneMode mode = tuneMode();
+  const bool winograd = mode.kind != TuneMode::Kind::Path || mode.path == ConvPlan::Path::Winograd;
+  if (forced || rt.device().type != "GPU") fixed_ = forced ? *forced : choosePlan(rt.device().type, shape, winograd);
   if (fixed_) validate(*fixed_, g, outChannels, cin_, name);
 
   // Padded to the widest output channel block any plan reads unchecked.
   std::vector<float> b(ceilDiv(outChannels, 64) * 64, 0.f);
   std::copy(bias.begin(), bias.end(), b.begin());
   bias_ = upload(rt, b);
+  if (fixed_ && fixed_->path == ConvPlan::Path::Winograd) zeros_ = upload(rt, std::vector<float>(b.size(), 0.f));
   if (!fixed_) {
     weights_->host = weight;
     return;
   }
-  const int pack = packing(*fixed_);
-  weights_->device[pack] = upload(rt, pack ? packBlocked(weight, outChannels, cin_, taps, pack) : weight);
+  const int key = packing(*fixed_);
+  weights_->device[key] = upload(rt, pack(weight, key, outChannels, cin_, taps));
 }
 
 const ocl::Tensor& ConvCore::weightsFor(const ConvPlan& p) const {
-  const int pack = packing(p);
+  const int key = packing(p);
   std::lock_guard<std::mutex> lock(weights_->mutex);
-  auto it = weights_->device.find(pack);
+  auto it = weights_->device.find(key);
   if (it != weights_->device.end()) return it->second;
-  const std::vector<float>& w = weights_->host;
   return weights_->device
-      .emplace(pack, upload(*rt_, pack ? packBlocked(w, outChannels_, cin_, g_.kt * g_.kh * g_.kw, pack) : w))
+      .emplace(key, upload(*rt_, pack(weights_->host, key, outChannels_, cin_, g_.kt * g_.kh * g_.kw)))
       .first->second;
 }
 
@@ -211,6 +231,8 @@ double ConvCore::time(const ConvPlan& p, const ConvImages& xi, const ConvImages&
       return k.launch(q, ocl::Range(ceilDiv(pixels, p.tile.m) * wx, ceilDiv(og, p.tile.n) * wy, g_.groups),
                       ocl::Range(wx, wy, 1), wait, x, xi, w, bias_, out, oi, r, resNs, g_);
     }
+    case ConvPlan::Path::Winograd:
+      return winograd::run(q, p, g_, act, {x, xi, w, bias_, zeros_, out, oi, res, resNs}, wait);
     case ConvPlan::Path::Direct:
     case ConvPlan::Path::Depthwise: break;
   }

@@ -68,6 +68,7 @@ class ConvCore {
   ConvGeometry g_;
   std::optional<ConvPlan> fixed_;  // the layer's one plan, or none: chosen per shape
   ocl::Tensor bias_;
+  ocl::Tensor zeros_;  // the Winograd path's bias of its products
   // The packings made so far, by the direct path's ob (0: PyTorch's layout), and the
   // PyTorch-layout weights they are made from (kept only where plans follow shapes).
   // Shared by copies of the layer.

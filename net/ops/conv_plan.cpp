@@ -1,5 +1,7 @@
 #include "net/ops/conv_plan.h"
 
+#include "net/ops/conv_winograd.h"
+
 #include <algorithm>
 #include <sstream>
 
@@ -23,6 +25,7 @@ const char* pathName(ConvPlan::Path p) {
     case ConvPlan::Path::Depthwise: return "depthwise";
     case ConvPlan::Path::Generic: return "generic";
     case ConvPlan::Path::Tiled: return "tiled";
+    case ConvPlan::Path::Winograd: return "winograd";
   }
   return "?";
 }
@@ -37,7 +40,7 @@ std::string ConvPlan::describe() const {
          (prefetch ? " pf" + std::to_string(prefetch) : "");
 }
 
-ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s) {
+ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool winograd) {
   const bool gpu = deviceType == "GPU";
   ConvPlan p;
   const bool depthwise = s.groups > 1 && s.groups == s.outChannels && s.inChannels == 1;
@@ -79,6 +82,13 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s) {
   }
   p.path = ConvPlan::Path::Direct;
   p.obFast = true;
+  if (winograd && winograd::eligible(s) && s.inChannels >= kWinogradChannels && s.outChannels >= kWinogradChannels) {
+    // Its products are 1×1 convolutions over one row of tiles.
+    p.path = ConvPlan::Path::Winograd;
+    p.ob = std::min(16, pow2AtLeast(s.outChannels));
+    p.rb = 1;
+    return p;
+  }
   // 3-D kernels sum each input channel's taps apart (SUM_BLOCKS in kernels/conv.cl): the
   // partial sums double the accumulators, so half the block keeps them in registers.
   const int accumulators = s.kt > 1 ? 8 : 16;
@@ -129,7 +139,7 @@ std::optional<ConvPlan> parsePlan(const std::string& line) {
   ConvPlan p;
   in >> path >> p.vw >> p.ob >> p.rb >> p.local >> obFast >> p.prefetch >> p.tile.m >> p.tile.n >> p.tile.rm >>
       p.tile.rn;
-  if (!in || path < 0 || path > static_cast<int>(ConvPlan::Path::Tiled)) return std::nullopt;
+  if (!in || path < 0 || path > static_cast<int>(ConvPlan::Path::Winograd)) return std::nullopt;
   p.path = static_cast<ConvPlan::Path>(path);
   p.obFast = obFast != 0;
   return p;

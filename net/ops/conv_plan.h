@@ -19,6 +19,8 @@ namespace bidacl::ops {
 // Tiled (kernels/conv_tiled.cl, for GPUs): a work-group computes tile.m output pixels ×
 // tile.n output channels, each work-item tile.rm × tile.rn of them (the other fields
 // go unused).
+// Winograd (kernels/conv_winograd.cl, 3×3 stride-1 layers on a CPU): vw, ob and
+// prefetch block its matrix products, which conv_direct runs.
 struct ConvTile {
   int m = 64, n = 64, rm = 4, rn = 4;
   int workGroup() const { return (m / rm) * (n / rn); }
@@ -26,7 +28,7 @@ struct ConvTile {
 };
 
 struct ConvPlan {
-  enum class Path { Direct, Depthwise, Generic, Tiled };
+  enum class Path { Direct, Depthwise, Generic, Tiled, Winograd };
   Path path = Path::Direct;
   int vw = 16, ob = 16, rb = 1, local = 1;
   bool obFast = true;
@@ -55,7 +57,10 @@ struct ConvShape {
 // output channel block fixes the weight packing, so it is chosen once per layer; the
 // row block is then fitted to each output height (fitRows). On a GPU this is the
 // direct plan; which plan a shape runs there is chosen per shape (gpuCandidates).
-ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s);
+// winograd: whether a CPU's 3×3 stride-1 layers may take the Winograd path (they do
+// where they have at least kWinogradChannels input and output channels).
+ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool winograd = true);
+constexpr int kWinogradChannels = 16;
 
 // What a GPU-typed device can run a shape with, in order of preference when nothing is
 // measured: the direct (or depthwise, or generic) plan of choosePlan, and the tiled

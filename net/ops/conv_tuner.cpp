@@ -118,14 +118,15 @@ TuneMode tuneMode() {
     m.kind = TuneMode::Kind::Off;
     return m;
   }
-  for (auto p : {ConvPlan::Path::Direct, ConvPlan::Path::Depthwise, ConvPlan::Path::Generic, ConvPlan::Path::Tiled})
+  for (auto p : {ConvPlan::Path::Direct, ConvPlan::Path::Depthwise, ConvPlan::Path::Generic, ConvPlan::Path::Tiled,
+                 ConvPlan::Path::Winograd})
     if (v == pathName(p)) {
       m.kind = TuneMode::Kind::Path;
       m.path = p;
       return m;
     }
   throw std::invalid_argument("BIDACL_CONV_TUNE='" + v +
-                              "': expected measure, off, direct, depthwise, generic or tiled");
+                              "': expected measure, off, direct, depthwise, generic, tiled or winograd");
 }
 
 std::string tuneCachePath() {

@@ -1,0 +1,214 @@
+// The input and output transforms of the Winograd convolution F(4×4, 3×3) (Lavin and
+// Gray, "Fast Algorithms for Convolutional Neural Networks", 2016), interpolation
+// points 0, ±1, ±2 and ∞. A 3×3 stride-1 convolution of a 6×6 input patch d to its
+// 4×4 outputs is Y = Aᵀ[(G g Gᵀ) ⊙ (Bᵀ d B)]A: 36 multiplications instead of 144. Summed
+// over input channels, the 36 element-wise products become 36 independent matrix
+// products over (output channel × input channel), which conv_direct runs as 1×1
+// convolutions with a weight matrix per item (WEIGHT_ITEMS in conv.cl). The host
+// transforms the weights (G g Gᵀ) once, at load (net/ops/conv_winograd.cpp).
+//
+// Tiles: the output images (n, t) of oi are cut into 4×4 tiles, tile p = ((n·oi.t + t)·th
+// + ty)·tw + tx with th = ⌈oi.h/4⌉, tw = ⌈oi.w/4⌉. A launch handles a chunk of whole rows
+// of tiles, p0 … p0+pc−1; the transformed values live at v[(ξ·C + c)·pc + p − p0] for
+// the 36 positions ξ of the 6×6 (input) or m[(ξ·O + o)·pc + p − p0] (output) transform.
+
+// Bᵀ·u for one column (or row) u of six values.
+#define B_T(u, r)                                   \
+  do {                                              \
+    r[0] = 4.0f * u[0] - 5.0f * u[2] + u[4];        \
+    r[1] = -4.0f * (u[1] + u[2]) + u[3] + u[4];     \
+    r[2] = 4.0f * (u[1] - u[2]) - u[3] + u[4];      \
+    r[3] = 2.0f * (u[3] - u[1]) - u[2] + u[4];      \
+    r[4] = 2.0f * (u[1] - u[3]) - u[2] + u[4];      \
+    r[5] = 4.0f * u[1] - 5.0f * u[3] + u[5];        \
+  } while (0)
+
+// Aᵀ·u for one column (or row) u of six values: four outputs.
+#define A_T(u, r)                                       \
+  do {                                                  \
+    r[0] = u[0] + u[1] + u[2] + u[3] + u[4];            \
+    r[1] = (u[1] - u[2]) + 2.0f * (u[3] - u[4]);        \
+    r[2] = (u[1] + u[2]) + 4.0f * (u[3] + u[4]);        \
+    r[3] = (u[1] - u[2]) + 8.0f * (u[3] - u[4]) + u[5]; \
+  } while (0)
+
+#ifndef SEGW
+#define SEGW 144
+#endif
+
+typedef union {
+  float16 v;
+  float s[16];
+} lanes16;
+
+// Column k of each of the 16 tiles that start at s, s + 4, …, s + 60 (k = 0 … 5), from
+// two sets of four loads and even/odd splits: lane i of c[k] is s[4i + k].
+inline void tile_columns(const float* s, float16 c[6]) {
+  const float16 a0 = vload16(0, s), a1 = vload16(0, s + 16), a2 = vload16(0, s + 32), a3 = vload16(0, s + 48);
+  const float16 b0 = vload16(0, s + 4), b1 = vload16(0, s + 20), b2 = vload16(0, s + 36), b3 = vload16(0, s + 52);
+  const float16 ae = (float16)(a0.even, a1.even), aE = (float16)(a2.even, a3.even);
+  const float16 ao = (float16)(a0.odd, a1.odd), aO = (float16)(a2.odd, a3.odd);
+  const float16 be = (float16)(b0.even, b1.even), bE = (float16)(b2.even, b3.even);
+  const float16 bo = (float16)(b0.odd, b1.odd), bO = (float16)(b2.odd, b3.odd);
+  c[0] = (float16)(ae.even, aE.even);
+  c[1] = (float16)(ao.even, aO.even);
+  c[2] = (float16)(ae.odd, aE.odd);
+  c[3] = (float16)(ao.odd, aO.odd);
+  c[4] = (float16)(be.even, bE.even);
+  c[5] = (float16)(bo.even, bO.even);
+}
+
+// Input row y into seg, column j of seg being input column j − pw, zeros outside the
+// input (SEGW, a build option, covers every block's columns).
+inline void stage_row(float seg[SEGW], const __global float* xc, int y, conv_images xi, int pw) {
+#pragma unroll
+  for (int j = 0; j < SEGW; j += 16) vstore16((float16)(0.0f), 0, seg + j);
+  if (y < 0 || y >= xi.h) return;
+  const __global float* row = xc + y * xi.w;
+  if (xi.w < 16) {
+    for (int j = 0; j < xi.w; ++j) seg[pw + j] = row[j];
+    return;
+  }
+  for (int j = 0; j < xi.w; j += 16) {
+    const int j0 = min(j, xi.w - 16);
+    vstore16(vload16(0, row + j0), 0, seg + pw + j0);
+  }
+}
+
+// One work-item per (row of tiles, input channel): the row's six input rows staged
+// with their zero padding, then 16 tiles at a time as vector lanes. Tile q of the
+// chunk (rows row0 … row0+nrows−1 of every image's tiles) is r·tw + tx.
+__kernel void winograd_input(CTENSOR(x), conv_images xi, conv_images oi, conv_geometry g, TENSOR(v), int row0,
+                             int nrows) {
+  const int r = get_global_id(0), c = get_global_id(1);
+  if (r >= nrows) return;
+  const int tw = (oi.w + 3) / 4, th = (oi.h + 3) / 4, tr = row0 + r;
+  const int ty = tr % th, image = tr / th, t = image % oi.t, n = image / oi.t;
+  const __global float* xc = PTR(x) + n * xi.ns + c * xi.cs + t * xi.ts;
+  float seg[6][SEGW];
+#pragma unroll
+  for (int i = 0; i < 6; ++i) stage_row(seg[i], xc, ty * 4 - g.ph + i, xi, g.pw);
+  const int pc = nrows * tw, xiStride = xi.c * pc;
+  __global float* vr = PTR(v) + c * pc + r * tw;
+  for (int b = 0; b < tw; b += 16) {
+    float16 d[6][6];  // d[i][k]: row i, column k of 16 tiles
+#pragma unroll
+    for (int i = 0; i < 6; ++i) tile_columns(seg[i] + 4 * b, d[i]);
+    float16 bd[6][6];  // Bᵀ·d, column by column
+#pragma unroll
+    for (int k = 0; k < 6; ++k) {
+      float16 u[6], w[6];
+#pragma unroll
+      for (int i = 0; i < 6; ++i) u[i] = d[i][k];
+      B_T(u, w);
+#pragma unroll
+      for (int i = 0; i < 6; ++i) bd[i][k] = w[i];
+    }
+    const int count = min(16, tw - b);
+#pragma unroll
+    for (int i = 0; i < 6; ++i) {  // (Bᵀ·d)·B, row by row
+      float16 w[6];
+      B_T(bd[i], w);
+#pragma unroll
+      for (int k = 0; k < 6; ++k) {
+        __global float* dst = vr + (i * 6 + k) * xiStride + b;
+        if (count == 16) {
+          vstore16(w[k], 0, dst);
+        } else {
+          lanes16 l;
+          l.v = w[k];
+          for (int e = 0; e < count; ++e) dst[e] = l.s[e];
+        }
+      }
+    }
+  }
+}
+
+DEFINE_ACTIVATE(float16)
+
+// Lanes i of y[0…3] (column j of 16 tiles) as the 64 consecutive values 4i + j of a row.
+inline void interleave4(const float16 y[4], float16 out[4]) {
+  const float16 lo01 = shuffle2(y[0], y[1], (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
+  const float16 hi01 = shuffle2(y[0], y[1], (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
+  const float16 lo23 = shuffle2(y[2], y[3], (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
+  const float16 hi23 = shuffle2(y[2], y[3], (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
+  const uint16 first = (uint16)(0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
+  const uint16 second = (uint16)(8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31);
+  out[0] = shuffle2(lo01, lo23, first);
+  out[1] = shuffle2(lo01, lo23, second);
+  out[2] = shuffle2(hi01, hi23, first);
+  out[3] = shuffle2(hi01, hi23, second);
+}
+
+// One work-item per (row of tiles, output channel), 16 tiles at a time as vector
+// lanes: the 36 products summed over input channels back to the tiles' 4×4 outputs,
+// with the bias, the residual and the activation (conv_direct's epilogue). Blocks that
+// reach past the output's last column are written value by value.
+__kernel void winograd_output(CTENSOR(m), conv_images oi, CTENSOR(bias), TENSOR(out), CTENSOR(res), int res_ns,
+                              int row0, int nrows) {
+  const int r = get_global_id(0), o = get_global_id(1);
+  if (r >= nrows) return;
+  const int tw = (oi.w + 3) / 4, th = (oi.h + 3) / 4, tr = row0 + r;
+  const int ty = tr % th, image = tr / th, t = image % oi.t, n = image / oi.t;
+  const int pc = nrows * tw, xiStride = oi.c * pc;
+  const __global float* mr = PTR(m) + o * pc + r * tw;
+  const float b = PTR(bias)[o];
+  const int plane = o * oi.cs + t * oi.ts;
+  __global float* op = PTR(out) + n * oi.ns + plane;
+#if HAS_RES
+  const __global float* rp = PTR(res) + n * res_ns + plane;
+#endif
+  for (int blk = 0; blk < tw; blk += 16) {
+    const int count = min(16, tw - blk);
+    float16 am[4][6];  // Aᵀ·m, column by column
+#pragma unroll
+    for (int k = 0; k < 6; ++k) {
+      float16 u[6], w[4];
+#pragma unroll
+      for (int i = 0; i < 6; ++i) {
+        const __global float* src = mr + (i * 6 + k) * xiStride + blk;
+        if (count == 16) {
+          u[i] = vload16(0, src);
+        } else {
+          lanes16 l;
+          l.v = (float16)(0.0f);
+          for (int e = 0; e < count; ++e) l.s[e] = src[e];
+          u[i] = l.v;
+        }
+      }
+      A_T(u, w);
+#pragma unroll
+      for (int i = 0; i < 4; ++i) am[i][k] = w[i];
+    }
+    const int x0 = blk * 4, full = x0 + 64 <= oi.w;
+#pragma unroll
+    for (int i = 0; i < 4; ++i) {
+      const int y = ty * 4 + i;
+      if (y >= oi.h) break;
+      float16 cols[4], row[4];
+      A_T(am[i], cols);
+      interleave4(cols, row);
+      const int at = y * oi.w + x0;
+#pragma unroll
+      for (int s = 0; s < 4; ++s) {
+        float16 val = row[s] + b;
+        if (full) {
+#if HAS_RES
+          val += vload16(0, rp + at + 16 * s);
+#endif
+          vstore16(activate_float16(val), 0, op + at + 16 * s);
+        } else {
+          lanes16 l;
+          l.v = val;
+          for (int e = 0; e < 16 && x0 + 16 * s + e < oi.w; ++e) {
+            float v = l.s[e];
+#if HAS_RES
+            v += rp[at + 16 * s + e];
+#endif
+            op[at + 16 * s + e] = activate(v);
+          }
+        }
+      }
+    }
+  }
+}
