@@ -3,10 +3,9 @@
 // default 1e-5 bound holds even for the longest reductions here (3×3×160 = 1440 terms:
 // float rounding grows like sqrt(K)·6e-8 ≈ 2e-6 on sums of magnitude ≤ 1).
 #include <cmath>
-#include <optional>
+#include <memory>
 
-#include "net/opcheck/harness.h"
-#include "net/ops/conv.h"
+#include "net/opcheck/conv_case.h"
 #include "net/ops/conv_batchnorm.h"
 #include "net/ops/conv_transpose.h"
 #include "net/reference/conv.h"
@@ -15,26 +14,7 @@ namespace bidacl::opcheck {
 namespace {
 using ops::Act;
 using ops::ConvPlan;
-
-struct Spec {
-  ocl::Shape x;  // NCHW, or N,C,T,H,W for Conv3d
-  ocl::Shape w;  // (O, C/groups, kh, kw) or (O, C, kt, kh, kw)
-  Act act = Act::None;
-  int stride = 1;  // every spatial (and, 3-D, frame) dimension
-  int groups = 1;
-  bool residual = false;
-  bool views = false;  // input, output and residual as channel views of wider tensors
-  std::optional<ConvPlan> plan;
-  bool inSmall = false;  // in the small size class
-
-  Spec(ocl::Shape xs, ocl::Shape ws, Act a = Act::None) : x(std::move(xs)), w(std::move(ws)), act(a) {}
-  Spec& s(int v) { stride = v; return *this; }
-  Spec& g(int v) { groups = v; return *this; }
-  Spec& res() { residual = true; return *this; }
-  Spec& view() { views = true; return *this; }
-  Spec& force(ConvPlan p) { plan = p; return *this; }
-  Spec& small() { inSmall = true; return *this; }
-};
+using Spec = ConvSpec;
 
 ConvPlan plan(ConvPlan::Path path, int vw, int ob, int rb, int local, bool obFast = true) {
   ConvPlan p;
@@ -45,84 +25,6 @@ ConvPlan plan(ConvPlan::Path path, int vw, int ob, int rb, int local, bool obFas
   p.local = local;
   p.obFast = obFast;
   return p;
-}
-
-// Elements per (n, c) of a tensor.
-int64_t plane(const HostTensor& t) { return t.count() / (t.dim(0) * t.dim(1)); }
-
-HostTensor sliceChannels(const HostTensor& t, int64_t c0, int64_t n) {
-  ocl::Shape s = t.shape;
-  s[1] = n;
-  HostTensor out(s);
-  const int64_t p = plane(t);
-  for (int64_t i = 0; i < t.dim(0); ++i)
-    for (int64_t c = 0; c < n; ++c)
-      for (int64_t k = 0; k < p; ++k) out.at((i * n + c) * p + k) = t.at((i * t.dim(1) + c0 + c) * p + k);
-  return out;
-}
-
-void placeChannels(HostTensor& wide, const HostTensor& part, int64_t c0) {
-  const int64_t p = plane(part), n = part.dim(1);
-  for (int64_t i = 0; i < part.dim(0); ++i)
-    for (int64_t c = 0; c < n; ++c)
-      for (int64_t k = 0; k < p; ++k) wide.at((i * wide.dim(1) + c0 + c) * p + k) = part.at((i * n + c) * p + k);
-}
-
-ocl::Shape widened(ocl::Shape s, int64_t extra) {
-  s[1] += extra;
-  return s;
-}
-
-CaseResult runCase(const Spec& s, ocl::Runtime& rt, std::mt19937& rng) {
-  const bool is3d = s.x.size() == 5;
-  int64_t fan = s.w[1];
-  for (size_t i = 2; i < s.w.size(); ++i) fan *= s.w[i];
-  const float bound = 1.f / std::sqrt(static_cast<float>(fan));
-  const HostTensor w = randomHost(rng, s.w, -bound, bound), b = randomHost(rng, {s.w[0]}, -0.5f, 0.5f);
-  std::array<int, 3> stride{1, 1, 1}, pad{0, 0, 0};
-  for (int i = 0; i < 3; ++i) {
-    const size_t d = s.w.size() - 3 + i;
-    if (d >= 2) pad[i] = static_cast<int>(s.w[d] / 2);
-  }
-  stride = {is3d ? s.stride : 1, s.stride, s.stride};
-
-  std::optional<ops::Conv2d> c2;
-  std::optional<ops::Conv3d> c3;
-  ocl::Shape outShape;
-  if (is3d) {
-    ops::Conv3dOptions o = ops::Conv3dOptions{}.stride(s.stride);
-    o.plan = s.plan;
-    c3.emplace(rt, w, b, o);
-    outShape = c3->outputShape(s.x);
-  } else {
-    ops::Conv2dOptions o = ops::Conv2dOptions{}.stride(s.stride).grouped(s.groups);
-    o.plan = s.plan;
-    c2.emplace(rt, w, b, o);
-    outShape = c2->outputShape(s.x);
-  }
-
-  // Views: the input is channels [2, 2+C) of a wider tensor, the output channels
-  // [1, 1+O) of a wider one whose other channels must survive, the residual
-  // channels [3, 3+O).
-  const int64_t C = s.x[1], O = s.w[0];
-  const int64_t xc0 = s.views ? 2 : 0, oc0 = s.views ? 1 : 0, rc0 = s.views ? 3 : 0;
-  const HostTensor xWide = randomHost(rng, widened(s.x, s.views ? 3 : 0));
-  const HostTensor resWide = randomHost(rng, widened(outShape, s.views ? 4 : 0));
-  HostTensor expect = randomHost(rng, widened(outShape, s.views ? 2 : 0), 5, 6);
-  const HostTensor x = sliceChannels(xWide, xc0, C), res = sliceChannels(resWide, rc0, O);
-
-  ocl::Tensor dxWide = toDevice(rt, xWide), dResWide = toDevice(rt, resWide), dOutWide = toDevice(rt, expect);
-  const ocl::Tensor dx = dxWide.channels(xc0, C), dOut = dOutWide.channels(oc0, O), dRes = dResWide.channels(rc0, O);
-  const ocl::Tensor* dr = s.residual ? &dRes : nullptr;
-  if (is3d)
-    c3->forward(rt.queue(0), dx, dOut, s.act, dr);
-  else
-    c2->forward(rt.queue(0), dx, dOut, s.act, dr);
-  placeChannels(expect, ref::conv3d(x, w, b, stride, pad, s.groups, s.act, s.residual ? &res : nullptr), oc0);
-  CaseResult r = compare(toHost(rt.queue(0), dOutWide), expect);
-  const ConvPlan used = is3d ? c3->plan(s.x) : c2->plan(s.x);
-  r.detail = used.describe() + ": " + r.detail;
-  return r;
 }
 
 std::string describe(const Spec& s) {
@@ -137,19 +39,22 @@ std::string describe(const Spec& s) {
 }
 
 // conv→BN against the folded conv, both on the host reference.
-CaseResult foldCase(ocl::Runtime& rt, std::mt19937& rng) {
-  const HostTensor x = randomHost(rng, {2, 5, 9, 11}), w = randomHost(rng, {7, 5, 3, 3}, -0.15f, 0.15f),
-                   b = randomHost(rng, {7}, -0.5f, 0.5f), gamma = randomHost(rng, {7}, 0.5f, 2.f),
-                   beta = randomHost(rng, {7}), mean = randomHost(rng, {7}), var = randomHost(rng, {7}, 0.1f, 3.f);
-  const ops::FoldedConv f = ops::foldBatchNorm(w, b, gamma, beta, mean, var);
-  ops::Conv2d conv(rt, f.weight, f.bias);
-  ocl::Tensor dx = toDevice(rt, x), out(rt, conv.outputShape(x.shape));
-  conv.forward(rt.queue(0), dx, out);
-  const HostTensor expect =
-      ref::batchNorm(ref::conv2d(x, w, b, {1, 1}, {1, 1}, 1, Act::None, nullptr), gamma, beta, mean, var, 1e-5);
-  return compare(toHost(rt.queue(0), out), expect);
+OpCase foldCase() {
+  return {"foldBatchNorm", "conv3x3 5->7 then BN",
+          {input({2, 5, 9, 11}), input({7, 5, 3, 3}, -0.15f, 0.15f), input({7}, -0.5f, 0.5f), input({7}, 0.5f, 2.f),
+           input({7}), input({7}), input({7}, 0.1f, 3.f)},
+          {output({2, 7, 9, 11})},
+          [](DeviceIo& io) {
+            const auto& h = io.host;
+            const ops::FoldedConv f = ops::foldBatchNorm(h[1], h[2], h[3], h[4], h[5], h[6]);
+            ops::Conv2d(io.rt, f.weight, f.bias).forward(io.q, io.in[0], io.out[0]);
+          },
+          [](const Hosts& h) {
+            return Hosts{ref::batchNorm(ref::conv2d(h[0], h[1], h[2], {1, 1}, {1, 1}, 1, Act::None, nullptr), h[3], h[4],
+                                        h[5], h[6], 1e-5)};
+          },
+          true};
 }
-}  // namespace
 
 // ConvTranspose2x (kernel 4, stride 2, padding 1): x (N,C,…), O output channels; views put
 // the input in channels [1, 1+C) and the output in [2, 2+O) of wider tensors.
@@ -160,22 +65,32 @@ struct TransposeSpec {
   bool bias, views;
 };
 
-CaseResult transposeCase(const TransposeSpec& s, ocl::Runtime& rt, std::mt19937& rng) {
-  ocl::Shape ws = {s.x[1], s.outChannels};
-  for (size_t i = 2; i < s.x.size(); ++i) ws.push_back(4);
+OpCase transposeCase(std::string name, const TransposeSpec& s) {
+  ocl::Shape ws = {s.x[1], s.outChannels}, os = s.x;
+  os[1] = s.outChannels;
+  for (size_t i = 2; i < s.x.size(); ++i) {
+    ws.push_back(4);
+    os[i] *= 2;
+  }
   const float bound = 1.f / std::sqrt(static_cast<float>(ocl::shapeCount(ws) / ws[1]));
-  const HostTensor w = randomHost(rng, ws, -bound, bound);
-  const HostTensor b = s.bias ? randomHost(rng, {s.outChannels}, -0.5f, 0.5f) : HostTensor();
-  ops::ConvTranspose2x layer(rt, w, b);
-  const ocl::Shape os = layer.outputShape(s.x);
-  const int64_t xc0 = s.views ? 1 : 0, oc0 = s.views ? 2 : 0;
-  const HostTensor xWide = randomHost(rng, widened(s.x, s.views ? 2 : 0));
-  HostTensor expect = randomHost(rng, widened(os, s.views ? 3 : 0), 5, 6);
-  ocl::Tensor dx = toDevice(rt, xWide), dOut = toDevice(rt, expect);
-  layer.forward(rt.queue(0), dx.channels(xc0, s.x[1]), dOut.channels(oc0, s.outChannels), s.act);
-  placeChannels(expect, ref::convTranspose(sliceChannels(xWide, xc0, s.x[1]), w, b, 2, 1, s.act), oc0);
-  return compare(toHost(rt.queue(0), dOut), expect);
+  std::vector<Arg> in = {input(s.x), input(ws, -bound, bound)};
+  if (s.bias) in.push_back(input({s.outChannels}, -0.5f, 0.5f));
+  Arg out = output(os);
+  if (s.views) {
+    in[0].view(1, 1);
+    out.view(2, 1);
+  }
+  auto bias = [s](const Hosts& h) { return s.bias ? h[2] : HostTensor(); };
+  return {"ConvTranspose2x", std::move(name), std::move(in), {std::move(out)},
+          [s, bias](DeviceIo& io) {
+            using Layer = std::shared_ptr<ops::ConvTranspose2x>;
+            if (!io.cache.has_value()) io.cache = std::make_shared<ops::ConvTranspose2x>(io.rt, io.host[1], bias(io.host));
+            std::any_cast<Layer&>(io.cache)->forward(io.q, io.in[0], io.out[0], s.act);
+          },
+          [s, bias](const Hosts& h) { return Hosts{ref::convTranspose(h[0], h[1], bias(h), 2, 1, s.act)}; },
+          s.outChannels < 16};
 }
+}  // namespace
 
 // Sizes are chosen so that each vectorised case has blocks in the interior, blocks
 // with rows (or frames) in the padding and blocks with columns in it: conv_direct
@@ -227,12 +142,8 @@ std::vector<OpCase> convCases() {
       Spec({1, 4, 5, 6, 9}, {3, 4, 3, 3, 3}).s(2).res().force(plan(P::Generic, 1, 1, 1, 8)),
   };
   std::vector<OpCase> cases;
-  for (const Spec& s : specs) {
-    cases.push_back({s.x.size() == 5 ? "Conv3d" : "Conv2d", describe(s),
-                     [s](ocl::Runtime& rt, std::mt19937& rng) { return runCase(s, rt, rng); }});
-    cases.back().small = s.inSmall;
-  }
-  cases.push_back({"foldBatchNorm", "conv3x3 5->7 then BN", foldCase, true});
+  for (const Spec& s : specs) cases.push_back(convCase(s.x.size() == 5 ? "Conv3d" : "Conv2d", describe(s), s));
+  cases.push_back(foldCase());
   // IGEV's: spx heads 2-D 64→9 with bias, hourglass 3-D 48→32, 16→8 (and one width, odd
   // channel counts, views).
   const std::vector<TransposeSpec> transposed = {
@@ -244,8 +155,7 @@ std::vector<OpCase> convCases() {
     if (t.act != Act::None) name += " act" + std::to_string(static_cast<int>(t.act));
     if (t.bias) name += " +bias";
     if (t.views) name += " views";
-    cases.push_back({"ConvTranspose2x", name, [t](ocl::Runtime& rt, std::mt19937& rng) { return transposeCase(t, rt, rng); },
-                     t.outChannels < 16});
+    cases.push_back(transposeCase(name, t));
   }
   return cases;
 }

@@ -3,91 +3,22 @@
 // awkward on purpose: pixel counts, output channels and reductions that are not
 // multiples of the tile (partial tiles in every dimension), batches, strides 1–3,
 // groups, channel views and residuals, and each tile shape the GPU planner offers.
-#include <cmath>
-#include <optional>
-
-#include "net/opcheck/harness.h"
-#include "net/ops/conv.h"
-#include "net/reference/conv.h"
+#include "net/opcheck/conv_case.h"
 
 namespace bidacl::opcheck {
 namespace {
 using ops::Act;
 
-constexpr float kOutside = 7.f;  // what the output tensor's channels outside the view hold
-
-struct TiledSpec {
-  ocl::Shape x, w;  // NCHW or N,C,T,H,W input; (O, C/groups, k…) weight
+// A spec forcing the tiled path with tile t.
+struct TiledSpec : ConvSpec {
   ops::ConvTile tile;
-  int stride = 1, groups = 1;
-  Act act = Act::None;
-  bool residual = false, views = false;
+  TiledSpec(ocl::Shape x, ocl::Shape w, ops::ConvTile t, Act act = Act::None) : ConvSpec(std::move(x), std::move(w), act), tile(t) {
+    ops::ConvPlan p;
+    p.path = ops::ConvPlan::Path::Tiled;
+    p.tile = t;
+    force(p);
+  }
 };
-
-// t as channels [c0, c0 + t.dim(1)) of a wider device tensor whose other channels are
-// `fill` (views), or as a tensor of its own.
-struct Placed {
-  ocl::Tensor wide, view;
-};
-Placed place(ocl::Runtime& rt, const HostTensor& t, bool views, int64_t c0, float fill) {
-  if (!views) {
-    ocl::Tensor d = toDevice(rt, t);
-    return {d, d};
-  }
-  ocl::Shape s = t.shape;
-  s[1] += c0 + 1;
-  Placed p{toDevice(rt, HostTensor(s, std::vector<float>(static_cast<size_t>(ocl::shapeCount(s)), fill))), {}};
-  p.view = p.wide.channels(c0, t.dim(1));
-  p.view.upload(rt.queue(0), t.data);
-  return p;
-}
-
-// Whether the channels of `wide` outside [c0, c0 + n) still hold kOutside.
-bool outsideIntact(ocl::Queue& q, const ocl::Tensor& wide, int64_t c0, int64_t n) {
-  for (const auto& [from, count] : {std::pair<int64_t, int64_t>{0, c0}, {c0 + n, wide.dim(1) - c0 - n}}) {
-    if (count == 0) continue;
-    for (float v : wide.channels(from, count).download(q))
-      if (v != kOutside) return false;
-  }
-  return true;
-}
-
-CaseResult runTiled(const TiledSpec& s, ocl::Runtime& rt, std::mt19937& rng) {
-  const bool is3d = s.x.size() == 5;
-  int64_t fan = 1;
-  for (size_t i = 1; i < s.w.size(); ++i) fan *= s.w[i];
-  const float bound = 1.f / std::sqrt(static_cast<float>(fan));
-  const HostTensor w = randomHost(rng, s.w, -bound, bound), b = randomHost(rng, {s.w[0]}, -0.5f, 0.5f);
-  ops::ConvPlan plan;
-  plan.path = ops::ConvPlan::Path::Tiled;
-  plan.tile = s.tile;
-  std::optional<ops::Conv2d> c2;
-  std::optional<ops::Conv3d> c3;
-  if (is3d)
-    c3.emplace(rt, w, b, ops::Conv3dOptions{}.stride(s.stride).forcePlan(plan));
-  else
-    c2.emplace(rt, w, b, ops::Conv2dOptions{}.stride(s.stride).grouped(s.groups).forcePlan(plan));
-  const ops::ConvLayer& layer = is3d ? static_cast<const ops::ConvLayer&>(*c3) : *c2;
-
-  const ocl::Shape os = layer.outputShape(s.x);
-  const HostTensor x = randomHost(rng, s.x), res = randomHost(rng, os);
-  const Placed dx = place(rt, x, s.views, 2, 0.f), dres = place(rt, res, s.views, 3, 0.f);
-  const Placed dout = place(rt, HostTensor(os, std::vector<float>(static_cast<size_t>(ocl::shapeCount(os)), kOutside)),
-                            s.views, 1, kOutside);
-  layer.forward(rt.queue(0), dx.view, dout.view, s.act, s.residual ? &dres.view : nullptr);
-
-  std::array<int, 3> stride{is3d ? s.stride : 1, s.stride, s.stride}, pad{0, 0, 0};
-  for (int i = 0; i < 3; ++i)
-    if (const size_t d = s.w.size() - 3 + i; d >= 2) pad[i] = static_cast<int>(s.w[d] / 2);
-  const HostTensor expect = ref::conv3d(x, w, b, stride, pad, s.groups, s.act, s.residual ? &res : nullptr);
-  CaseResult r = compare(toHost(rt.queue(0), dout.view), expect);
-  if (s.views && !outsideIntact(rt.queue(0), dout.wide, 1, os[1])) {
-    r.maxError = INFINITY;
-    r.detail = "wrote outside the output's channels; " + r.detail;
-  }
-  r.detail = layer.plan(s.x).describe() + ": " + r.detail;
-  return r;
-}
 
 std::string describe(const TiledSpec& s) {
   std::string d = "x" + ocl::shapeString(s.x) + " w" + ocl::shapeString(s.w) + " m" + std::to_string(s.tile.m) +
@@ -100,14 +31,7 @@ std::string describe(const TiledSpec& s) {
   return d;
 }
 
-TiledSpec spec(ocl::Shape x, ocl::Shape w, ops::ConvTile t, Act act = Act::None) {
-  TiledSpec s;
-  s.x = std::move(x);
-  s.w = std::move(w);
-  s.tile = t;
-  s.act = act;
-  return s;
-}
+TiledSpec spec(ocl::Shape x, ocl::Shape w, ops::ConvTile t, Act act = Act::None) { return TiledSpec(std::move(x), std::move(w), t, act); }
 TiledSpec strided(TiledSpec s, int v) { s.stride = v; return s; }
 TiledSpec grouped(TiledSpec s, int g) { s.groups = g; return s; }
 TiledSpec withRes(TiledSpec s) { s.residual = true; return s; }
@@ -139,10 +63,8 @@ std::vector<OpCase> convTiledCases() {
   };
   std::vector<OpCase> cases;
   for (const TiledSpec& s : specs)
-    cases.push_back({s.x.size() == 5 ? "Conv3dTiled" : "Conv2dTiled", describe(s),
-                     [s](ocl::Runtime& rt, std::mt19937& rng) { return runTiled(s, rt, rng); },
-                     /*small=*/true});
-  return cases;
+    cases.push_back(convCase(s.x.size() == 5 ? "Conv3dTiled" : "Conv2dTiled", describe(s), s));
+  return allSmall(std::move(cases));
 }
 
 }  // namespace bidacl::opcheck

@@ -1,92 +1,83 @@
 #include "net/ops/copy.h"
 #include "net/ops/elementwise.h"
 #include "net/opcheck/harness.h"
-#include "net/opcheck/views.h"
 #include "net/reference/copy.h"
 #include "net/reference/elementwise.h"
 
 namespace bidacl::opcheck {
+namespace {
+Hosts same(const Hosts& h) { return {h[0]}; }
+
+OpCase copyItems(std::string name, Arg x, Arg out) {
+  return {"copyItems", std::move(name), {std::move(x)}, {std::move(out)},
+          [](DeviceIo& io) { ops::copyItems(io.q, io.in[0], io.out[0]); }, same};
+}
+
+OpCase transposeNC(std::string name, Arg x, Arg out) {
+  return {"transposeNC", std::move(name), {std::move(x)}, {std::move(out)},
+          [](DeviceIo& io) { ops::transposeNC(io.q, io.in[0], io.out[0]); },
+          [](const Hosts& h) { return Hosts{ref::transposeAdjacent(h[0], 0)}; }};
+}
+
+ocl::Shape swapped(ocl::Shape s) {
+  std::swap(s[0], s[1]);
+  return s;
+}
+}  // namespace
 
 std::vector<OpCase> copyCases() {
   std::vector<OpCase> cases;
-  cases.push_back({"concatChannels", "(2,{1,3,2},7,5) into a view", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     std::vector<HostTensor> parts = {randomHost(rng, {2, 1, 7, 5}), randomHost(rng, {2, 3, 7, 5}),
-                                                      randomHost(rng, {2, 2, 7, 5})};
-                     std::vector<ocl::Tensor> dparts = {toDevice(rt, parts[0]), toDeviceView(rt, rng, parts[1], 1, 2),
-                                                        toDevice(rt, parts[2])};
-                     ViewOutput out(rt, rng, {2, 6, 7, 5}, 2, 1);
-                     ops::concatChannels(rt.queue(0), dparts, out.view);
-                     return out.check(rt.queue(0), ref::concatChannels(parts));
-                   }});
-  cases.push_back({"concatChannels", "5-D (1,{2,3},3,4,6)", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     std::vector<HostTensor> parts = {randomHost(rng, {1, 2, 3, 4, 6}), randomHost(rng, {1, 3, 3, 4, 6})};
-                     ocl::Tensor out(rt, {1, 5, 3, 4, 6});
-                     ops::concatChannels(rt.queue(0), {toDevice(rt, parts[0]), toDevice(rt, parts[1])}, out);
-                     return compare(toHost(rt.queue(0), out), ref::concatChannels(parts));
-                   }});
-  cases.push_back({"copy", "view to view, batch 3", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {3, 2, 5, 7});
-                     ViewOutput out(rt, rng, x.shape, 1, 4);
-                     ops::copy(rt.queue(0), toDeviceView(rt, rng, x, 3, 1), out.view);
-                     return out.check(rt.queue(0), x);
-                   }});
-  cases.push_back({"copyItems", "view to view, batch 3", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {3, 2, 5, 7});
-                     ViewOutput out(rt, rng, x.shape, 2, 1);
-                     ops::copyItems(rt.queue(0), toDeviceView(rt, rng, x, 1, 3), out.view);
-                     return out.check(rt.queue(0), x);
-                   }});
+  cases.push_back({"concatChannels", "(2,{1,3,2},7,5) into a view",
+                   {input({2, 1, 7, 5}), input({2, 3, 7, 5}).view(1, 2), input({2, 2, 7, 5})}, {output({2, 6, 7, 5}).view(2, 1)},
+                   [](DeviceIo& io) { ops::concatChannels(io.q, io.in, io.out[0]); },
+                   [](const Hosts& h) { return Hosts{ref::concatChannels(h)}; }});
+  cases.push_back({"concatChannels", "5-D (1,{2,3},3,4,6)", {input({1, 2, 3, 4, 6}), input({1, 3, 3, 4, 6})},
+                   {output({1, 5, 3, 4, 6})}, [](DeviceIo& io) { ops::concatChannels(io.q, io.in, io.out[0]); },
+                   [](const Hosts& h) { return Hosts{ref::concatChannels(h)}; }});
+  cases.push_back({"copy", "view to view, batch 3", {input({3, 2, 5, 7}).view(3, 1)}, {output({3, 2, 5, 7}).view(1, 4)},
+                   [](DeviceIo& io) { ops::copy(io.q, io.in[0], io.out[0]); }, same});
+  cases.push_back(copyItems("view to view, batch 3", input({3, 2, 5, 7}).view(1, 3), output({3, 2, 5, 7}).view(2, 1)));
   for (const ocl::Shape& s : std::vector<ocl::Shape>{{1, 1, 1, 1}, {2, 3, 7, 9}})
-    cases.push_back({"copyItems", ocl::shapeString(s) + " dense", [s](ocl::Runtime& rt, std::mt19937& rng) {
-                       auto x = randomHost(rng, s);
-                       ocl::Tensor dx = toDevice(rt, x), out(rt, s);
-                       ops::copyItems(rt.queue(0), dx, out);
-                       return compare(toHost(rt.queue(0), out), x);
-                     }});
+    cases.push_back(copyItems(ocl::shapeString(s) + " dense", input(s), output(s)));
   for (const ocl::Shape& s : std::vector<ocl::Shape>{{1, 1, 1}, {3, 5, 7, 9}, {4, 2, 1, 3, 5}})
-    cases.push_back({"transposeNC", ocl::shapeString(s), [s](ocl::Runtime& rt, std::mt19937& rng) {
-                       auto x = randomHost(rng, s);
-                       ocl::Shape os = s;
-                       std::swap(os[0], os[1]);
-                       ocl::Tensor dx = toDevice(rt, x), out(rt, os);
-                       ops::transposeNC(rt.queue(0), dx, out);
-                       return compare(toHost(rt.queue(0), out), ref::transposeAdjacent(x, 0));
-                     }});
-  cases.push_back({"transposeNC", "view in, view out", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {3, 4, 5, 7});
-                     ViewOutput out(rt, rng, {4, 3, 5, 7}, 1, 2);
-                     ops::transposeNC(rt.queue(0), toDeviceView(rt, rng, x, 2, 3), out.view);
-                     return out.check(rt.queue(0), ref::transposeAdjacent(x, 0));
-                   }});
-  cases.push_back({"transpose12", "(2,3,5,4,7) and back", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {2, 3, 5, 4, 7});
-                     ocl::Tensor dx = toDevice(rt, x), mid(rt, {2, 5, 3, 4, 7}), back(rt, x.shape);
-                     ops::transpose12(rt.queue(0), dx, mid);
-                     auto r = compare(toHost(rt.queue(0), mid), ref::transposeAdjacent(x, 1));
-                     ops::transpose12(rt.queue(0), mid, back);
-                     auto r2 = compare(toHost(rt.queue(0), back), x);
-                     return r2.maxError > r.maxError ? r2 : r;
-                   }});
-  cases.push_back({"transpose12", "view in, view out", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {2, 3, 4, 5, 3});
-                     ViewOutput out(rt, rng, {2, 4, 3, 5, 3}, 2, 1);
-                     ops::transpose12(rt.queue(0), toDeviceView(rt, rng, x, 1, 1), out.view);
-                     return out.check(rt.queue(0), ref::transposeAdjacent(x, 1));
-                   }});
+    cases.push_back(transposeNC(ocl::shapeString(s), input(s), output(swapped(s))));
+  cases.push_back(transposeNC("view in, view out", input({3, 4, 5, 7}).view(2, 3), output({4, 3, 5, 7}).view(1, 2)));
+  cases.push_back({"transpose12", "(2,3,5,4,7) and back", {input({2, 3, 5, 4, 7})}, {output({2, 5, 3, 4, 7}), output({2, 3, 5, 4, 7})},
+                   [](DeviceIo& io) {
+                     ops::transpose12(io.q, io.in[0], io.out[0]);
+                     ops::transpose12(io.q, io.out[0], io.out[1]);
+                   },
+                   [](const Hosts& h) { return Hosts{ref::transposeAdjacent(h[0], 1), h[0]}; }});
+  cases.push_back({"transpose12", "view in, view out", {input({2, 3, 4, 5, 3}).view(1, 1)}, {output({2, 4, 3, 5, 3}).view(2, 1)},
+                   [](DeviceIo& io) { ops::transpose12(io.q, io.in[0], io.out[0]); },
+                   [](const Hosts& h) { return Hosts{ref::transposeAdjacent(h[0], 1)}; }});
   // The context split (docs/release-conventions.md#bidastereo-context-and-tfcl): net = tanh(first
   // half), inp = ReLU(second half), read from channel views of a batch of 2 and written into channel
   // views of other tensors.
-  cases.push_back({"activation", "tanh/ReLU context split on views, batch 2", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto f = randomHost(rng, {2, 8, 7, 5}, -3, 3);
-                     ocl::Tensor df = toDevice(rt, f);
-                     ViewOutput net(rt, rng, {2, 4, 7, 5}, 0, 3), inp(rt, rng, {2, 4, 7, 5}, 2, 0);
-                     ops::activation(rt.queue(0), df.channels(0, 4), net.view, ops::Act::Tanh);
-                     ops::activation(rt.queue(0), df.channels(4, 4), inp.view, ops::Act::ReLU);
-                     auto a = net.check(rt.queue(0), ref::affine(ref::channelSlice(f, 0, 4), 1, 0, ops::Act::Tanh));
-                     auto b = inp.check(rt.queue(0), ref::affine(ref::channelSlice(f, 4, 4), 1, 0, ops::Act::ReLU));
-                     return b.maxError > a.maxError ? b : a;
+  cases.push_back({"activation", "tanh/ReLU context split on views, batch 2", {input({2, 8, 7, 5}, -3, 3)},
+                   {output({2, 4, 7, 5}).view(0, 3), output({2, 4, 7, 5}).view(2, 0)},
+                   [](DeviceIo& io) {
+                     ops::activation(io.q, io.in[0].channels(0, 4), io.out[0], ops::Act::Tanh);
+                     ops::activation(io.q, io.in[0].channels(4, 4), io.out[1], ops::Act::ReLU);
+                   },
+                   [](const Hosts& h) {
+                     return Hosts{ref::affine(ref::channelSlice(h[0], 0, 4), 1, 0, ops::Act::Tanh),
+                                  ref::affine(ref::channelSlice(h[0], 4, 4), 1, 0, ops::Act::ReLU)};
                    }});
-  return allSmall(std::move(cases));
+  cases = allSmall(std::move(cases));
+  // The networks' sizes (perf mode): the device's copy bandwidth on 256 MiB (the yardstick
+  // of the gathers), a 1/4 feature map into a channel view (the concatenations), a
+  // transpose of 8 frames' features.
+  cases.push_back(atNetworkSize({"copy", "(1,64,1024,1024) dense", {input({1, 64, 1024, 1024})}, {output({1, 64, 1024, 1024})},
+                                 [](DeviceIo& io) { ops::copy(io.q, io.in[0], io.out[0]); }, same}));
+  const ocl::Shape features = {4, 128, 136, 240};
+  cases.push_back(atNetworkSize({"copy", ocl::shapeString(features) + " into a channel view", {input(features)},
+                                 {output(features).view(128, 0)},
+                                 [](DeviceIo& io) { ops::copy(io.q, io.in[0], io.out[0]); }, same}));
+  cases.push_back(atNetworkSize(copyItems(ocl::shapeString(features) + " into a channel view", input(features),
+                                          output(features).view(128, 0))));
+  cases.push_back(atNetworkSize(transposeNC("(8,128,68,120)", input({8, 128, 68, 120}), output({128, 8, 68, 120}))));
+  return cases;
 }
 
 }  // namespace bidacl::opcheck

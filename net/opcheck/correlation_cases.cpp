@@ -9,29 +9,47 @@ namespace {
 
 // Feature maps with the spread of the networks' encoder outputs (std ≈ 1.4, as the
 // golden fnet maps), so sums over 256 channels have realistic magnitudes.
-HostTensor features(std::mt19937& rng, ocl::Shape s) { return randomHost(rng, std::move(s), -2.5f, 2.5f); }
+Arg features(ocl::Shape s) { return input(std::move(s), -2.5f, 2.5f); }
+
+Arg flowOf(ocl::Shape s) {
+  return derived([s](std::mt19937& rng, const Hosts&) { return awkwardFlow(rng, s); });
+}
 
 const char* windowName(ops::CorrWindow w) { return w == ops::CorrWindow::Row1x9 ? "1x9" : "3x3"; }
 
-HostTensor levelsToHost(ocl::Runtime& rt, const std::vector<ocl::Tensor>& levels) {
-  HostTensor all({0});
-  for (const auto& t : levels) {
-    const auto v = t.download(rt.queue(0));
-    all.data.insert(all.data.end(), v.begin(), v.end());
-  }
-  all.shape = {static_cast<int64_t>(all.data.size())};
-  return all;
+// Items [n0, n0 + n) of t.
+HostTensor items(const HostTensor& t, int64_t n0, int64_t n) {
+  ocl::Shape s = t.shape;
+  s[0] = n;
+  const int64_t per = t.count() / t.dim(0);
+  return HostTensor(s, std::vector<float>(t.data.begin() + n0 * per, t.data.begin() + (n0 + n) * per));
 }
 
-HostTensor flatten(const std::vector<HostTensor>& levels) {
-  HostTensor all({0});
-  for (const auto& t : levels) all.data.insert(all.data.end(), t.data.begin(), t.data.end());
-  all.shape = {static_cast<int64_t>(all.data.size())};
-  return all;
+// A pyramid's levels as the first outputs of a case (see produced()).
+constexpr int kLevels = 4;
+void appendLevels(std::vector<Arg>& outputs) {
+  for (int i = 0; i < kLevels; ++i) outputs.push_back(produced());
+}
+template <class Pyramid>
+void assignLevels(DeviceIo& io, const Pyramid& pyr) {
+  for (int i = 0; i < kLevels; ++i) io.out[i] = pyr.levels.at(i);
 }
 
-// The worse of two results (a case checks the pyramid and the lookup).
-CaseResult worse(CaseResult a, const CaseResult& b) { return b.maxError > a.maxError ? b : a; }
+OpCase localCorrelation(const std::string& name, const ocl::Shape& l, const ocl::Shape& r, ops::CorrWindow window,
+                        bool small) {
+  const ocl::Shape os = {l[0], 9 * (r[0] / l[0]), l[2], l[3]};
+  return {"localCorrelation", name, {features(l), features(r)}, {output(os)},
+          [window](DeviceIo& io) { ops::localCorrelation(io.q, io.in[0], io.in[1], io.out[0], window); },
+          [window](const Hosts& h) { return Hosts{ref::localCorrelation(h[0], h[1], window)}; }, small};
+}
+
+OpCase warpLocalCorrelation(const std::string& name, const ocl::Shape& l, const ocl::Shape& r, Arg disparity,
+                            ops::CorrWindow window, bool small) {
+  const ocl::Shape os = {l[0], 9 * (r[0] / l[0]), l[2], l[3]};
+  return {"warpLocalCorrelation", name, {features(l), features(r), std::move(disparity)}, {output(os)},
+          [window](DeviceIo& io) { ops::warpLocalCorrelation(io.q, io.in[0], io.in[1], io.in[2], io.out[0], window); },
+          [window](const Hosts& h) { return Hosts{ref::warpLocalCorrelation(h[0], h[1], h[2], window)}; }, small};
+}
 
 void addLocalCases(std::vector<OpCase>& cases) {
   struct Size {
@@ -45,57 +63,35 @@ void addLocalCases(std::vector<OpCase>& cases) {
     for (const auto& s : sizes) {
       const std::string name = ocl::shapeString(s.left) + " x" + std::to_string(s.maps) + " " + windowName(window);
       const ocl::Shape rs = {s.left[0] * s.maps, s.left[1], s.left[2], s.left[3]};
-      const ocl::Shape os = {s.left[0], 9 * s.maps, s.left[2], s.left[3]};
-      cases.push_back({"localCorrelation", name, [s, rs, os, window](ocl::Runtime& rt, std::mt19937& rng) {
-                         auto l = features(rng, s.left), r = features(rng, rs);
-                         ocl::Tensor dl = toDevice(rt, l), dr = toDevice(rt, r), out(rt, os);
-                         ops::localCorrelation(rt.queue(0), dl, dr, out, window);
-                         return compare(toHost(rt.queue(0), out), ref::localCorrelation(l, r, window));
-                       },
-                       s.left[1] < 100});
+      cases.push_back(localCorrelation(name, s.left, rs, window, s.left[1] < 100));
       for (int64_t dc : {1, 2})
-        cases.push_back({"warpLocalCorrelation", name + " disp channels " + std::to_string(dc),
-                         [s, rs, os, window, dc](ocl::Runtime& rt, std::mt19937& rng) {
-                           auto l = features(rng, s.left), r = features(rng, rs);
-                           auto d = awkwardFlow(rng, {s.left[0], dc, s.left[2], s.left[3]});
-                           ocl::Tensor dl = toDevice(rt, l), dr = toDevice(rt, r), dd = toDevice(rt, d), out(rt, os);
-                           ops::warpLocalCorrelation(rt.queue(0), dl, dr, dd, out, window);
-                           return compare(toHost(rt.queue(0), out), ref::warpLocalCorrelation(l, r, d, window));
-                         },
-                         s.left[1] < 100});
+        cases.push_back(warpLocalCorrelation(name + " disp channels " + std::to_string(dc), s.left, rs,
+                                             flowOf({s.left[0], dc, s.left[2], s.left[3]}), window, s.left[1] < 100));
     }
   // Smooth disparities over rows of several 16-pixel blocks: the fused op's shifted-load
   // sampling path (the awkward disparities above take its per-lane path).
   for (auto window : {ops::CorrWindow::Row1x9, ops::CorrWindow::Box3x3})
-    cases.push_back(
-        {"warpLocalCorrelation", std::string("smooth disparity ") + windowName(window),
-         [window](ocl::Runtime& rt, std::mt19937& rng) {
-           const ocl::Shape ls = {2, 24, 5, 70}, rs = {4, 24, 5, 70};
-           auto l = features(rng, ls), r = features(rng, rs), d = smoothField(rng, {2, 1, 5, 70}, 25.f, 0.1f, 0.3f);
-           ocl::Tensor dl = toDevice(rt, l), dr = toDevice(rt, r), dd = toDevice(rt, d), out(rt, {2, 18, 5, 70});
-           ops::warpLocalCorrelation(rt.queue(0), dl, dr, dd, out, window);
-           return compare(toHost(rt.queue(0), out), ref::warpLocalCorrelation(l, r, d, window));
-         },
-         window == ops::CorrWindow::Row1x9});
-  // The fused op against its two-pass form on the device (warpHorizontal + localCorrelation),
-  // all tensors views: left = channels 2.. of a wider map, out = channels 27..53 of 60.
-  cases.push_back(
-      {"warpLocalCorrelation", "views, equals warpHorizontal + localCorrelation",
-       [](ocl::Runtime& rt, std::mt19937& rng) {
-         const ocl::Shape ls = {2, 64, 7, 19}, rs = {6, 64, 7, 19};
-         auto l = features(rng, ls), r = features(rng, rs), d = awkwardFlow(rng, {2, 2, 7, 19});
-         auto dl = toDeviceView(rt, l, 2, 70), dd = toDeviceView(rt, d, 1, 3);
-         ocl::Tensor dr = toDevice(rt, r), sampled(rt, rs), twoPass(rt, {2, 27, 7, 19});
-         auto out = toDeviceView(rt, HostTensor({2, 27, 7, 19}), 27, 60);
-         auto& q = rt.queue(0);
-         ops::warpLocalCorrelation(q, dl.view, dr, dd.view, out.view, ops::CorrWindow::Box3x3);
-         ops::warpHorizontal(q, dr, dd.view, sampled);
-         ops::localCorrelation(q, dl.view, sampled, twoPass, ops::CorrWindow::Box3x3);
-         const auto fused = toHost(q, out.wide);
-         return worse(
-             compare(fused, embedChannels(toHost(q, twoPass), 27, 60)),
-             compare(fused, embedChannels(ref::warpLocalCorrelation(l, r, d, ops::CorrWindow::Box3x3), 27, 60)));
-       }});
+    cases.push_back(warpLocalCorrelation(
+        std::string("smooth disparity ") + windowName(window), {2, 24, 5, 70}, {4, 24, 5, 70},
+        derived([](std::mt19937& rng, const Hosts&) { return smoothField(rng, {2, 1, 5, 70}, 25.f, 0.1f, 0.3f); }),
+        window, window == ops::CorrWindow::Row1x9));
+  // The fused op and its two-pass form on the device (warpHorizontal + localCorrelation),
+  // both against the reference, all tensors views: left = channels 2.. of a wider map,
+  // out = channels 27..53 of 60.
+  const ocl::Shape rs = {6, 64, 7, 19}, os = {2, 27, 7, 19};
+  cases.push_back({"warpLocalCorrelation", "views, equals warpHorizontal + localCorrelation",
+                   {features({2, 64, 7, 19}).view(2, 4), features(rs), flowOf({2, 2, 7, 19}).view(1, 0)},
+                   {output(os).view(27, 6), output(os)},
+                   [rs](DeviceIo& io) {
+                     ops::warpLocalCorrelation(io.q, io.in[0], io.in[1], io.in[2], io.out[0], ops::CorrWindow::Box3x3);
+                     ocl::Tensor sampled(io.rt, rs);
+                     ops::warpHorizontal(io.q, io.in[1], io.in[2], sampled);
+                     ops::localCorrelation(io.q, io.in[0], sampled, io.out[1], ops::CorrWindow::Box3x3);
+                   },
+                   [](const Hosts& h) {
+                     const auto expect = ref::warpLocalCorrelation(h[0], h[1], h[2], ops::CorrWindow::Box3x3);
+                     return Hosts{expect, expect};
+                   }});
 }
 
 void addPyramidCases(std::vector<OpCase>& cases) {
@@ -109,82 +105,151 @@ void addPyramidCases(std::vector<OpCase>& cases) {
                                    {{2, 256, 7, 10}, {2, 256, 9, 8}}};
   for (const auto& s : sizes) {
     const std::string name = ocl::shapeString(s.f1) + " x " + ocl::shapeString(s.f2);
+    const ocl::Shape os = {s.f1[0], 324, s.f1[2], s.f1[3]};
+    // The levels, the lookup into them and the volume-free lookup on the same inputs.
+    std::vector<Arg> outputs;
+    appendLevels(outputs);
+    outputs.push_back(output(os).view(3, 3));
+    outputs.push_back(output(os).view(3, 3));
     for (bool seaRaft : {false, true})
-      cases.push_back(
-          {"corrLookup", name + (seaRaft ? " stored and on the fly vs SEA-RAFT" : " stored and on the fly vs RAFT"),
-           [s, seaRaft](ocl::Runtime& rt, std::mt19937& rng) {
-             auto f1 = features(rng, s.f1), f2 = features(rng, s.f2);
-             auto flow = awkwardFlow(rng, {s.f1[0], 2, s.f1[2], s.f1[3]});
-             ocl::Tensor d1 = toDevice(rt, f1), d2 = toDevice(rt, f2), df = toDevice(rt, flow);
-             auto out = toDeviceView(rt, HostTensor({s.f1[0], 324, s.f1[2], s.f1[3]}), 3, 330);
-             auto& q = rt.queue(0);
-             const auto pyr = ops::allPairsPyramid(q, d1, d2, 4);
-             ops::corrLookup(q, pyr, df, out.view);
-             const auto ref = seaRaft ? ref::seaRaftPyramid(f1, f2, 4) : ref::raftPyramid(f1, f2, 4);
-             const auto lookup = embedChannels(ref::corrLookup(ref, flow, s.f1[2], s.f1[3]), 3, 330);
-             // The volume-free path on the same inputs.
-             auto direct = toDeviceView(rt, HostTensor({s.f1[0], 324, s.f1[2], s.f1[3]}), 3, 330);
-             ops::corrLookup(q, ops::corrFeatures(q, d1, d2, 4), df, direct.view);
-             return worse(
-                 worse(compare(levelsToHost(rt, pyr.levels), flatten(ref)), compare(toHost(q, out.wide), lookup)),
-                 compare(toHost(q, direct.wide), lookup));
-           }});
+      cases.push_back({"corrLookup", name + (seaRaft ? " stored and on the fly vs SEA-RAFT" : " stored and on the fly vs RAFT"),
+                       {features(s.f1), features(s.f2), flowOf({s.f1[0], 2, s.f1[2], s.f1[3]})}, outputs,
+                       [](DeviceIo& io) {
+                         const auto pyr = ops::allPairsPyramid(io.q, io.in[0], io.in[1], kLevels);
+                         assignLevels(io, pyr);
+                         ops::corrLookup(io.q, pyr, io.in[2], io.out[kLevels]);
+                         ops::corrLookup(io.q, ops::corrFeatures(io.q, io.in[0], io.in[1], kLevels), io.in[2],
+                                         io.out[kLevels + 1]);
+                       },
+                       [seaRaft](const Hosts& h) {
+                         Hosts out = seaRaft ? ref::seaRaftPyramid(h[0], h[1], kLevels) : ref::raftPyramid(h[0], h[1], kLevels);
+                         const auto lookup = ref::corrLookup(out, h[2], h[0].dim(2), h[0].dim(3));
+                         out.push_back(lookup);
+                         out.push_back(lookup);
+                         return out;
+                       }});
   }
   // The encoders run on both images as one batch: f1 and f2 are item views of one
   // tensor, here additionally channel views of a wider one.
-  cases.push_back({"corrLookup", "f1, f2 views of one batched feature map", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto f = features(rng, {4, 7, 6, 11});
-                     auto wide = toDeviceView(rt, f, 1, 9);
-                     const ocl::Tensor f1 = wide.view.items(0, 2), f2 = wide.view.items(2, 2);
-                     HostTensor h1({2, 7, 6, 11}), h2({2, 7, 6, 11});
-                     std::copy(f.data.begin(), f.data.begin() + h1.count(), h1.data.begin());
-                     std::copy(f.data.begin() + h1.count(), f.data.end(), h2.data.begin());
-                     auto flow = awkwardFlow(rng, {2, 2, 6, 11});
-                     ocl::Tensor df = toDevice(rt, flow), out(rt, {2, 324, 6, 11}), direct(rt, {2, 324, 6, 11});
-                     auto& q = rt.queue(0);
-                     ops::corrLookup(q, ops::allPairsPyramid(q, f1, f2, 3), df, out.channels(0, 243));
-                     ops::corrLookup(q, ops::corrFeatures(q, f1, f2, 3), df, direct.channels(0, 243));
-                     const auto expect = ref::corrLookup(ref::raftPyramid(h1, h2, 3), flow, 6, 11);
-                     return worse(compare(toHost(q, out.channels(0, 243)), expect),
-                                  compare(toHost(q, direct.channels(0, 243)), expect));
+  cases.push_back({"corrLookup", "f1, f2 views of one batched feature map",
+                   {features({4, 7, 6, 11}).view(1, 1), flowOf({2, 2, 6, 11})},
+                   {output({2, 243, 6, 11}).view(0, 81), output({2, 243, 6, 11}).view(0, 81)},
+                   [](DeviceIo& io) {
+                     const ocl::Tensor f1 = io.in[0].items(0, 2), f2 = io.in[0].items(2, 2);
+                     ops::corrLookup(io.q, ops::allPairsPyramid(io.q, f1, f2, 3), io.in[1], io.out[0]);
+                     ops::corrLookup(io.q, ops::corrFeatures(io.q, f1, f2, 3), io.in[1], io.out[1]);
+                   },
+                   [](const Hosts& h) {
+                     const auto expect = ref::corrLookup(ref::raftPyramid(items(h[0], 0, 2), items(h[0], 2, 2), 3), h[1], 6, 11);
+                     return Hosts{expect, expect};
                    },
                    true});
-  cases.push_back(
-      {"rowLookup", "left, right views of one batched feature map", [](ocl::Runtime& rt, std::mt19937& rng) {
-         auto f = features(rng, {2, 5, 4, 19});
-         auto wide = toDeviceView(rt, f, 2, 8);
-         HostTensor hl({1, 5, 4, 19}), hr({1, 5, 4, 19});
-         std::copy(f.data.begin(), f.data.begin() + hl.count(), hl.data.begin());
-         std::copy(f.data.begin() + hl.count(), f.data.end(), hr.data.begin());
-         auto flow = awkwardFlow(rng, {1, 1, 4, 19});
-         ocl::Tensor df = toDevice(rt, flow), out(rt, {1, 36, 4, 19});
-         auto& q = rt.queue(0);
-         ops::rowLookup(q, ops::rowPyramid(q, wide.view.items(0, 1), wide.view.items(1, 1), 4), df, out);
-         return compare(toHost(q, out), ref::rowLookup(ref::rowPyramid(hl, hr, 4), flow));
-       },
-       true});
+  cases.push_back({"rowLookup", "left, right views of one batched feature map",
+                   {features({2, 5, 4, 19}).view(2, 1), flowOf({1, 1, 4, 19})}, {output({1, 36, 4, 19})},
+                   [](DeviceIo& io) {
+                     ops::rowLookup(io.q, ops::rowPyramid(io.q, io.in[0].items(0, 1), io.in[0].items(1, 1), kLevels),
+                                    io.in[1], io.out[0]);
+                   },
+                   [](const Hosts& h) {
+                     return Hosts{ref::rowLookup(ref::rowPyramid(items(h[0], 0, 1), items(h[0], 1, 1), kLevels), h[1])};
+                   },
+                   true});
   struct RowSize {
     ocl::Shape left;
     int64_t w2;
   };
   const std::vector<RowSize> rows = {{{1, 1, 1, 8}, 8}, {{2, 3, 5, 17}, 17}, {{1, 2, 3, 9}, 23}, {{2, 256, 3, 21}, 21}};
-  for (const auto& s : rows)
+  for (const auto& s : rows) {
+    std::vector<Arg> outputs;
+    appendLevels(outputs);
+    outputs.push_back(output({s.left[0], 36, s.left[2], s.left[3]}).view(1, 3));
+    // A vertical flow channel the lookup must ignore.
     cases.push_back({"rowLookup", ocl::shapeString(s.left) + " x2 " + std::to_string(s.w2),
-                     [s](ocl::Runtime& rt, std::mt19937& rng) {
-                       const ocl::Shape rs = {s.left[0], s.left[1], s.left[2], s.w2};
-                       auto l = features(rng, s.left), r = features(rng, rs);
-                       // A vertical flow channel the lookup must ignore.
-                       auto flow = awkwardFlow(rng, {s.left[0], 2, s.left[2], s.left[3]});
-                       ocl::Tensor dl = toDevice(rt, l), dr = toDevice(rt, r), df = toDevice(rt, flow);
-                       auto out = toDeviceView(rt, HostTensor({s.left[0], 36, s.left[2], s.left[3]}), 1, 40);
-                       auto& q = rt.queue(0);
-                       const auto pyr = ops::rowPyramid(q, dl, dr, 4);
-                       ops::rowLookup(q, pyr, df, out.view);
-                       const auto ref = ref::rowPyramid(l, r, 4);
-                       return worse(compare(levelsToHost(rt, pyr.levels), flatten(ref)),
-                                    compare(toHost(q, out.wide), embedChannels(ref::rowLookup(ref, flow), 1, 40)));
+                     {features(s.left), features({s.left[0], s.left[1], s.left[2], s.w2}),
+                      flowOf({s.left[0], 2, s.left[2], s.left[3]})},
+                     outputs,
+                     [](DeviceIo& io) {
+                       const auto pyr = ops::rowPyramid(io.q, io.in[0], io.in[1], kLevels);
+                       assignLevels(io, pyr);
+                       ops::rowLookup(io.q, pyr, io.in[2], io.out[kLevels]);
+                     },
+                     [](const Hosts& h) {
+                       Hosts out = ref::rowPyramid(h[0], h[1], kLevels);
+                       out.push_back(ref::rowLookup(out, h[2]));
+                       return out;
                      },
                      s.left[1] == 2});
+  }
+}
+
+// The networks' sizes (perf mode). TFCL: 256 channels, 3 right maps, T = 4, 27 output
+// channels, smooth disparities of 5..25 px.
+void addTfclNetworkCases(std::vector<OpCase>& cases) {
+  for (auto [h, w] : {std::pair<int64_t, int64_t>{32, 64}, {180, 320}}) {
+    const ocl::Shape l = {4, 256, h, w}, r = {12, 256, h, w}, d = {4, 2, h, w};
+    const std::string at = " TFCL at " + std::to_string(h) + "x" + std::to_string(w);
+    for (auto window : {ops::CorrWindow::Row1x9, ops::CorrWindow::Box3x3}) {
+      cases.push_back(atNetworkSize(localCorrelation(windowName(window) + at, l, r, window, false)));
+      cases.push_back(atNetworkSize(warpLocalCorrelation(
+          windowName(window) + at, l, r, derived([d](std::mt19937& rng, const Hosts&) {
+            HostTensor f = smoothField(rng, d, 10.f, 0.005f, 0.f);
+            for (auto& v : f.data) v -= 15.f;
+            return f;
+          }),
+          window, false)));
+    }
+  }
+}
+
+// RAFT's all-pairs correlation (256 channels at 1/8) and RAFT-Stereo's row correlation
+// (256 channels at 1/4): 4 levels, radius 4. A lookup reads the pyramid its first launch built.
+void addPyramidNetworkCases(std::vector<OpCase>& cases) {
+  for (auto [h, w] : {std::pair<int64_t, int64_t>{16, 32}, {90, 160}}) {
+    const double hw = double(h) * w;
+    const std::string at = " at " + std::to_string(h) + "x" + std::to_string(w);
+    const std::vector<Arg> in = {features({1, 256, h, w}), features({1, 256, h, w}), input({1, 2, h, w}, -4, 4)};
+    std::vector<Arg> levels;
+    appendLevels(levels);
+    cases.push_back(atNetworkSize({"corrLookup", "pyramid" + at, in, levels,
+                                   [](DeviceIo& io) { assignLevels(io, ops::allPairsPyramid(io.q, io.in[0], io.in[1], kLevels)); },
+                                   {}},
+                                  {2.0 * 256 * hw * hw}));
+    cases.push_back(atNetworkSize({"corrLookup", "stored lookup" + at, in, {output({1, 324, h, w})},
+                                   [](DeviceIo& io) {
+                                     if (!io.cache.has_value()) io.cache = ops::allPairsPyramid(io.q, io.in[0], io.in[1], kLevels);
+                                     ops::corrLookup(io.q, std::any_cast<ops::CorrPyramid&>(io.cache), io.in[2], io.out[0]);
+                                   },
+                                   {}},
+                                  {0, 4.0 * (2 + 324 + 400) * hw}));
+    cases.push_back(atNetworkSize({"corrLookup", "volume-free features" + at, in, {},
+                                   [](DeviceIo& io) { ops::corrFeatures(io.q, io.in[0], io.in[1], kLevels); }, {}},
+                                  {0, 2 * 2 * 4.0 * 256 * hw}));
+    cases.push_back(atNetworkSize({"corrLookup", "volume-free lookup" + at, in, {output({1, 324, h, w})},
+                                   [](DeviceIo& io) {
+                                     if (!io.cache.has_value()) io.cache = ops::corrFeatures(io.q, io.in[0], io.in[1], kLevels);
+                                     ops::corrLookup(io.q, std::any_cast<ops::CorrFeatures&>(io.cache), io.in[2], io.out[0]);
+                                   },
+                                   {}},
+                                  {0, 4.0 * (2 + 324 + 256 + 256 * 4 / 3.0) * hw}));
+  }
+  for (auto [h, w] : {std::pair<int64_t, int64_t>{32, 64}, {180, 320}}) {
+    const double hw = double(h) * w;
+    const std::string at = " at " + std::to_string(h) + "x" + std::to_string(w);
+    const std::vector<Arg> in = {features({1, 256, h, w}), features({1, 256, h, w}), input({1, 2, h, w}, -40, 0)};
+    std::vector<Arg> levels;
+    appendLevels(levels);
+    cases.push_back(atNetworkSize({"rowLookup", "row pyramid" + at, in, levels,
+                                   [](DeviceIo& io) { assignLevels(io, ops::rowPyramid(io.q, io.in[0], io.in[1], kLevels)); },
+                                   {}},
+                                  {2.0 * 256 * hw * w}));
+    cases.push_back(atNetworkSize({"rowLookup", "row lookup" + at, in, {output({1, 36, h, w})},
+                                   [](DeviceIo& io) {
+                                     if (!io.cache.has_value()) io.cache = ops::rowPyramid(io.q, io.in[0], io.in[1], kLevels);
+                                     ops::rowLookup(io.q, std::any_cast<ops::RowCorrPyramid&>(io.cache), io.in[2], io.out[0]);
+                                   },
+                                   {}},
+                                  {0, 4.0 * (2 + 36 + 80) * hw}));
+  }
 }
 
 }  // namespace
@@ -193,6 +258,8 @@ std::vector<OpCase> correlationCases() {
   std::vector<OpCase> cases;
   addLocalCases(cases);
   addPyramidCases(cases);
+  addTfclNetworkCases(cases);
+  addPyramidNetworkCases(cases);
   return cases;
 }
 

@@ -9,7 +9,20 @@
 namespace bidacl::opcheck {
 namespace {
 // Matching features with the spread of IGEV's (std ≈ 0.7, |f| up to ≈ 4).
-HostTensor features(std::mt19937& rng, ocl::Shape s) { return randomHost(rng, std::move(s), -1.5f, 1.5f); }
+Arg features(ocl::Shape s) { return input(std::move(s), -1.5f, 1.5f); }
+
+OpCase groupwise(std::string name, Arg l, Arg r, int groups, int64_t D) {
+  const ocl::Shape f = l.shape;
+  return {"groupwiseCorrelation", std::move(name), {std::move(l), std::move(r)}, {output({f[0], groups, D, f[2], f[3]})},
+          [groups](DeviceIo& io) { ops::groupwiseCorrelation(io.q, io.in[0], io.in[1], io.out[0], groups); },
+          [groups, D](const Hosts& h) { return Hosts{ref::groupwiseCorrelation(h[0], h[1], groups, D)}; }};
+}
+
+OpCase scaleFrames(std::string name, Arg v, Arg a, Arg out) {
+  return {"scaleFrames", std::move(name), {std::move(v), std::move(a)}, {std::move(out)},
+          [](DeviceIo& io) { ops::scaleFrames(io.q, io.in[0], io.in[1], io.out[0]); },
+          [](const Hosts& h) { return Hosts{ref::scaleFrames(h[0], h[1])}; }};
+}
 }  // namespace
 
 std::vector<OpCase> costVolumeCases() {
@@ -21,66 +34,35 @@ std::vector<OpCase> costVolumeCases() {
   };
   // Widths below, at and above a vector; D beyond the width (planes of zeros).
   for (const Gwc& s : std::vector<Gwc>{{{1, 96, 4, 40}, 8, 16}, {{2, 24, 5, 13}, 2, 20}, {{1, 8, 3, 16}, 8, 5}})
-    cases.push_back({"groupwiseCorrelation", ocl::shapeString(s.f) + " g" + std::to_string(s.groups) + " D" +
-                                                 std::to_string(s.D),
-                     [s](ocl::Runtime& rt, std::mt19937& rng) {
-                       auto l = features(rng, s.f), r = features(rng, s.f);
-                       ocl::Tensor out(rt, {s.f[0], s.groups, s.D, s.f[2], s.f[3]});
-                       ops::groupwiseCorrelation(rt.queue(0), toDevice(rt, l), toDevice(rt, r), out, s.groups);
-                       return compare(toHost(rt.queue(0), out), ref::groupwiseCorrelation(l, r, s.groups, s.D));
-                     }});
-  cases.push_back({"groupwiseCorrelation", "channel views", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto l = features(rng, {1, 16, 3, 20}), r = features(rng, {1, 16, 3, 20});
-                     auto dl = toDeviceView(rt, l, 2, 20), dr = toDeviceView(rt, r, 0, 17);
-                     ocl::Tensor out(rt, {1, 4, 7, 3, 20});
-                     ops::groupwiseCorrelation(rt.queue(0), dl.view, dr.view, out, 4);
-                     return compare(toHost(rt.queue(0), out), ref::groupwiseCorrelation(l, r, 4, 7));
-                   }});
+    cases.push_back(groupwise(ocl::shapeString(s.f) + " g" + std::to_string(s.groups) + " D" + std::to_string(s.D),
+                              features(s.f), features(s.f), s.groups, s.D));
+  cases.push_back(groupwise("channel views", features({1, 16, 3, 20}).view(2, 2), features({1, 16, 3, 20}).view(0, 1), 4, 7));
   for (const ocl::Shape& s : std::vector<ocl::Shape>{{1, 8, 6, 4, 20}, {2, 3, 2, 5, 7}})
-    cases.push_back({"scaleFrames", ocl::shapeString(s) + " in place", [s](ocl::Runtime& rt, std::mt19937& rng) {
-                       auto v = randomHost(rng, s), a = randomHost(rng, {s[0], s[1], s[3], s[4]}, 0, 1);
-                       ocl::Tensor dv = toDevice(rt, v);
-                       ops::scaleFrames(rt.queue(0), dv, toDevice(rt, a), dv);
-                       return compare(toHost(rt.queue(0), dv), ref::scaleFrames(v, a));
-                     }});
-  cases.push_back({"scaleFrames", "channel views", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto v = randomHost(rng, {2, 3, 4, 2, 18}), a = randomHost(rng, {2, 3, 2, 18}, 0, 1);
-                     // The 5-D volumes as channel views of wider ones (frames and rows merged
-                     // for the host-side embedding).
-                     const auto asPlanes = [](HostTensor t) {
-                       t.shape = {t.dim(0), t.dim(1), t.dim(2) * t.dim(3), t.dim(4)};
-                       return t;
-                     };
-                     ocl::Tensor vWide(rt, {2, 5, 4, 2, 18}), outWide(rt, {2, 6, 4, 2, 18});
-                     vWide.upload(rt.queue(0), embedChannels(asPlanes(v), 1, 5).data);
-                     outWide.upload(rt.queue(0), embedChannels(asPlanes(HostTensor(v.shape)), 2, 6).data);
-                     ops::scaleFrames(rt.queue(0), vWide.channels(1, 3), toDevice(rt, a), outWide.channels(2, 3));
-                     HostTensor expect = embedChannels(asPlanes(ref::scaleFrames(v, a)), 2, 6);
-                     expect.shape = outWide.shape();
-                     return compare(toHost(rt.queue(0), outWide), expect);
-                   }});
+    cases.push_back(scaleFrames(ocl::shapeString(s) + " in place", input(s), input({s[0], s[1], s[3], s[4]}, 0, 1), inPlace(0)));
+  // The 5-D volumes as channel views of wider ones.
+  cases.push_back(scaleFrames("channel views", input({2, 3, 4, 2, 18}).view(1, 1), input({2, 3, 2, 18}, 0, 1),
+                              output({2, 3, 4, 2, 18}).view(2, 1)));
   struct Geo {
     ocl::Shape volume;  // (N, C, D, h, w)
     int64_t features;
   };
   // Disparities over the whole range and beyond it (taps off both ends of both signals);
   // odd D and w exercise the floor of the pooled level.
-  for (const Geo& s : std::vector<Geo>{{{1, 8, 32, 6, 40}, 24}, {{2, 3, 17, 3, 9}, 5}})
-    cases.push_back({"geoEncodingLookup", "volume " + ocl::shapeString(s.volume) + " features " +
-                                              std::to_string(s.features),
-                     [s](ocl::Runtime& rt, std::mt19937& rng) {
-                       const int64_t n = s.volume[0], h = s.volume[3], w = s.volume[4];
-                       auto g = randomHost(rng, s.volume, -0.1f, 0.1f);
-                       auto l = features(rng, {n, s.features, h, w}), r = features(rng, {n, s.features, h, w});
-                       auto disp = smoothField(rng, {n, 1, h, w}, static_cast<float>(s.volume[2]) / 2, 0.8f, 1.5f);
-                       const int64_t channels = 2 * 9 * (s.volume[1] + 1);
-                       auto out = toDeviceView(rt, HostTensor({n, channels, h, w}), 1, channels + 2);
-                       auto& q = rt.queue(0);
-                       const auto pyr = ops::geoEncodingPyramid(q, toDevice(rt, g), toDevice(rt, l), toDevice(rt, r), 2);
-                       ops::geoEncodingLookup(q, pyr, toDevice(rt, disp), out.view);
-                       return compare(toHost(q, out.wide),
-                                      embedChannels(ref::geoEncoding(g, l, r, disp, 2), 1, channels + 2));
-                     }});
+  for (const Geo& s : std::vector<Geo>{{{1, 8, 32, 6, 40}, 24}, {{2, 3, 17, 3, 9}, 5}}) {
+    const int64_t n = s.volume[0], h = s.volume[3], w = s.volume[4];
+    const ocl::Shape disp = {n, 1, h, w};
+    const float offset = static_cast<float>(s.volume[2]) / 2;
+    const int64_t channels = 2 * 9 * (s.volume[1] + 1);
+    cases.push_back({"geoEncodingLookup", "volume " + ocl::shapeString(s.volume) + " features " + std::to_string(s.features),
+                     {input(s.volume, -0.1f, 0.1f), features({n, s.features, h, w}), features({n, s.features, h, w}),
+                      derived([disp, offset](std::mt19937& rng, const Hosts&) { return smoothField(rng, disp, offset, 0.8f, 1.5f); })},
+                     {output({n, channels, h, w}).view(1, 1)},
+                     [](DeviceIo& io) {
+                       const auto pyr = ops::geoEncodingPyramid(io.q, io.in[0], io.in[1], io.in[2], 2);
+                       ops::geoEncodingLookup(io.q, pyr, io.in[3], io.out[0]);
+                     },
+                     [](const Hosts& h) { return Hosts{ref::geoEncoding(h[0], h[1], h[2], h[3], 2)}; }});
+  }
   return allSmall(std::move(cases));
 }
 

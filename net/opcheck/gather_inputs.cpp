@@ -43,19 +43,4 @@ ref::HostTensor smoothField(std::mt19937& rng, ocl::Shape shape, float offset, f
   return f;
 }
 
-ref::HostTensor embedChannels(const ref::HostTensor& part, int64_t c0, int64_t wideC, float fill) {
-  ref::HostTensor wide({part.dim(0), wideC, part.dim(2), part.dim(3)}, fill);
-  for (int64_t n = 0; n < part.dim(0); ++n)
-    for (int64_t c = 0; c < part.dim(1); ++c)
-      for (int64_t y = 0; y < part.dim(2); ++y)
-        for (int64_t x = 0; x < part.dim(3); ++x) wide(n, c0 + c, y, x) = part(n, c, y, x);
-  return wide;
-}
-
-DeviceView toDeviceView(ocl::Runtime& rt, const ref::HostTensor& h, int64_t c0, int64_t wideC, float fill) {
-  ocl::Tensor wide(rt, {h.dim(0), wideC, h.dim(2), h.dim(3)});
-  wide.upload(rt.queue(0), embedChannels(h, c0, wideC, fill).data);
-  return {wide, wide.channels(c0, h.dim(1))};
-}
-
 }  // namespace bidacl::opcheck

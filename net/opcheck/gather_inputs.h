@@ -18,14 +18,4 @@ ref::HostTensor awkwardFlow(std::mt19937& rng, ocl::Shape shape);
 // vectorised gathers on their fast path, a large offset carries samples off the image.
 ref::HostTensor smoothField(std::mt19937& rng, ocl::Shape shape, float offset, float slope, float noise);
 
-// h uploaded into channels [c0, c0 + C) of a (N, wideC, H, W) device tensor whose other
-// channels hold `fill`: a channel view as an op input or output.
-struct DeviceView {
-  ocl::Tensor wide, view;
-};
-DeviceView toDeviceView(ocl::Runtime& rt, const ref::HostTensor& h, int64_t c0, int64_t wideC, float fill = 7.f);
-// The wide host tensor that such a view's parent should hold: `fill` everywhere but the
-// channels [c0, c0 + C) of `part`.
-ref::HostTensor embedChannels(const ref::HostTensor& part, int64_t c0, int64_t wideC, float fill = 7.f);
-
 }  // namespace bidacl::opcheck

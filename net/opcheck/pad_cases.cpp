@@ -1,9 +1,21 @@
 #include "net/ops/pad.h"
 #include "net/opcheck/harness.h"
-#include "net/opcheck/views.h"
 #include "net/reference/pad.h"
 
 namespace bidacl::opcheck {
+namespace {
+OpCase pad(std::string name, Arg x, Arg out, const ops::Padding& p, ops::PadMode mode) {
+  return {"pad", std::move(name), {std::move(x)}, {std::move(out)},
+          [p, mode](DeviceIo& io) { ops::pad(io.q, io.in[0], io.out[0], p, mode); },
+          [p, mode](const Hosts& h) { return Hosts{ref::pad(h[0], p, mode)}; }};
+}
+
+OpCase unpad(std::string name, const ocl::Shape& in, const ops::Padding& p) {
+  return {"unpad", std::move(name), {input(ops::paddedShape(in, p))}, {output(in)},
+          [p](DeviceIo& io) { ops::unpad(io.q, io.in[0], io.out[0], p); },
+          [p, in](const Hosts& h) { return Hosts{ref::crop(h[0], p.top, p.left, in[in.size() - 2], in.back())}; }};
+}
+}  // namespace
 
 std::vector<OpCase> padCases() {
   std::vector<OpCase> cases;
@@ -21,43 +33,27 @@ std::vector<OpCase> padCases() {
   for (const auto& c : list) {
     const std::string name = ocl::shapeString(c.in) + " /" + std::to_string(c.divisor) +
                              (c.mode == ops::PadMode::Zero ? " zero" : " replicate");
-    cases.push_back({"pad", name, [c](ocl::Runtime& rt, std::mt19937& rng) {
-                       auto x = randomHost(rng, c.in);
-                       const auto p = ops::inputPadderPadding(c.in[c.in.size() - 2], c.in.back(), c.divisor);
-                       ocl::Tensor dx = toDevice(rt, x), out(rt, ops::paddedShape(c.in, p));
-                       ops::pad(rt.queue(0), dx, out, p, c.mode);
-                       return compare(toHost(rt.queue(0), out), ref::pad(x, p, c.mode));
-                     }});
-    cases.push_back({"unpad", name, [c](ocl::Runtime& rt, std::mt19937& rng) {
-                       const auto p = ops::inputPadderPadding(c.in[c.in.size() - 2], c.in.back(), c.divisor);
-                       auto padded = randomHost(rng, ops::paddedShape(c.in, p));
-                       ocl::Tensor dx = toDevice(rt, padded), out(rt, c.in);
-                       ops::unpad(rt.queue(0), dx, out, p);
-                       return compare(toHost(rt.queue(0), out),
-                                      ref::crop(padded, p.top, p.left, c.in[c.in.size() - 2], c.in.back()));
-                     }});
+    const auto p = ops::inputPadderPadding(c.in[c.in.size() - 2], c.in.back(), c.divisor);
+    cases.push_back(pad(name, input(c.in), output(ops::paddedShape(c.in, p)), p, c.mode));
+    cases.push_back(unpad(name, c.in, p));
   }
-  cases.push_back({"pad", "asymmetric, larger than the image", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {2, 2, 3, 4});
-                     const ops::Padding p{5, 0, 1, 7};
-                     ocl::Tensor dx = toDevice(rt, x), out(rt, ops::paddedShape(x.shape, p));
-                     ops::pad(rt.queue(0), dx, out, p);
-                     return compare(toHost(rt.queue(0), out), ref::pad(x, p, ops::PadMode::Replicate));
-                   }});
-  cases.push_back({"pad", "view in, view out", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {2, 3, 5, 9});
-                     const ops::Padding p{3, 4, 2, 1};
-                     ViewOutput out(rt, rng, ops::paddedShape(x.shape, p), 1, 2);
-                     ops::pad(rt.queue(0), toDeviceView(rt, rng, x, 2, 1), out.view, p);
-                     return out.check(rt.queue(0), ref::pad(x, p, ops::PadMode::Replicate));
-                   }});
-  cases.push_back({"crop", "view in, view out", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {2, 3, 11, 13});
-                     ViewOutput out(rt, rng, {2, 3, 4, 9}, 2, 0);
-                     ops::crop(rt.queue(0), toDeviceView(rt, rng, x, 0, 1), out.view, 6, 3);
-                     return out.check(rt.queue(0), ref::crop(x, 6, 3, 4, 9));
-                   }});
-  return allSmall(std::move(cases));
+  const ops::Padding asymmetric{5, 0, 1, 7};
+  cases.push_back(pad("asymmetric, larger than the image", input({2, 2, 3, 4}),
+                      output(ops::paddedShape({2, 2, 3, 4}, asymmetric)), asymmetric, ops::PadMode::Replicate));
+  const ops::Padding p{3, 4, 2, 1};
+  cases.push_back(pad("view in, view out", input({2, 3, 5, 9}).view(2, 1), output(ops::paddedShape({2, 3, 5, 9}, p)).view(1, 2),
+                      p, ops::PadMode::Replicate));
+  cases.push_back({"crop", "view in, view out", {input({2, 3, 11, 13}).view(0, 1)}, {output({2, 3, 4, 9}).view(2, 0)},
+                   [](DeviceIo& io) { ops::crop(io.q, io.in[0], io.out[0], 6, 3); },
+                   [](const Hosts& h) { return Hosts{ref::crop(h[0], 6, 3, 4, 9)}; }});
+  cases = allSmall(std::move(cases));
+  // The networks' size (perf mode): 8 frames of 540x960 padded to a multiple of 32 and back.
+  const ocl::Shape frames = {8, 3, 540, 960};
+  const auto to32 = ops::inputPadderPadding(540, 960, 32);
+  cases.push_back(atNetworkSize(
+      pad(ocl::shapeString(frames) + " /32 replicate", input(frames), output(ops::paddedShape(frames, to32)), to32, ops::PadMode::Replicate)));
+  cases.push_back(atNetworkSize(unpad(ocl::shapeString(frames) + " /32", frames, to32)));
+  return cases;
 }
 
 }  // namespace bidacl::opcheck

@@ -1,6 +1,5 @@
 #include "net/ops/pool.h"
 #include "net/opcheck/harness.h"
-#include "net/opcheck/views.h"
 #include "net/reference/pool.h"
 
 namespace bidacl::opcheck {
@@ -8,6 +7,12 @@ namespace {
 std::string paramName(const ops::PoolParams& p) {
   return std::to_string(p.kh) + "x" + std::to_string(p.kw) + "/" + std::to_string(p.sh) + "x" + std::to_string(p.sw) +
          " pad " + std::to_string(p.ph) + "x" + std::to_string(p.pw) + (p.countIncludePad ? "" : " excl");
+}
+
+OpCase avgPool(std::string name, Arg x, Arg out, const ops::PoolParams& p) {
+  return {"avgPool", std::move(name), {std::move(x)}, {std::move(out)},
+          [p](DeviceIo& io) { ops::avgPool(io.q, io.in[0], io.out[0], p); },
+          [p](const Hosts& h) { return Hosts{ref::avgPool(h[0], p)}; }};
 }
 }  // namespace
 
@@ -25,20 +30,15 @@ std::vector<OpCase> poolCases() {
       // Rows of more than 16 outputs: vector runs and a tail.
       {{2, 3, 9, 70}, k2},  {{1, 2, 17, 141}, k4}, {{1, 3, 4, 67}, row}};
   for (const auto& [s, p] : list)
-    cases.push_back({"avgPool", ocl::shapeString(s) + " " + paramName(p),
-                     [s = s, p = p](ocl::Runtime& rt, std::mt19937& rng) {
-                       auto x = randomHost(rng, s, -4, 4);
-                       ocl::Tensor dx = toDevice(rt, x), out(rt, ops::avgPoolShape(s, p));
-                       ops::avgPool(rt.queue(0), dx, out, p);
-                       return compare(toHost(rt.queue(0), out), ref::avgPool(x, p));
-                     }});
-  cases.push_back({"avgPool", "view in, view out 3x3/2 pad 1", [gru](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {2, 3, 9, 14});
-                     ViewOutput out(rt, rng, ops::avgPoolShape(x.shape, gru), 2, 1);
-                     ops::avgPool(rt.queue(0), toDeviceView(rt, rng, x, 1, 3), out.view, gru);
-                     return out.check(rt.queue(0), ref::avgPool(x, gru));
-                   }});
-  return allSmall(std::move(cases));
+    cases.push_back(avgPool(ocl::shapeString(s) + " " + paramName(p), input(s, -4, 4), output(ops::avgPoolShape(s, p)), p));
+  cases.push_back(avgPool("view in, view out 3x3/2 pad 1", input({2, 3, 9, 14}).view(1, 3),
+                          output(ops::avgPoolShape({2, 3, 9, 14}, gru)).view(2, 1), gru));
+  cases = allSmall(std::move(cases));
+  // The networks' sizes (perf mode): the encoders' 1/4 features to 1/8 and 1/16, the GRU's pooling.
+  for (const auto& [s, p] : std::vector<std::pair<ocl::Shape, ops::PoolParams>>{
+           {{1, 256, 136, 240}, k2}, {{1, 256, 136, 240}, k4}, {{1, 128, 68, 120}, gru}})
+    cases.push_back(atNetworkSize(avgPool(ocl::shapeString(s) + " " + paramName(p), input(s), output(ops::avgPoolShape(s, p)), p)));
+  return cases;
 }
 
 }  // namespace bidacl::opcheck

@@ -1,9 +1,29 @@
 #include "net/ops/resize.h"
 #include "net/opcheck/harness.h"
-#include "net/opcheck/views.h"
 #include "net/reference/resize.h"
 
 namespace bidacl::opcheck {
+namespace {
+ocl::Shape resized(ocl::Shape s, int64_t oh, int64_t ow) {
+  s[s.size() - 2] = oh;
+  s[s.size() - 1] = ow;
+  return s;
+}
+
+OpCase resize(std::string name, Arg x, Arg out, bool align, float valueScale) {
+  const int64_t oh = out.shape[out.shape.size() - 2], ow = out.shape.back();
+  return {"resizeBilinear", std::move(name), {std::move(x)}, {std::move(out)},
+          [align, valueScale](DeviceIo& io) { ops::resizeBilinear(io.q, io.in[0], io.out[0], align, valueScale); },
+          [=](const Hosts& h) { return Hosts{ref::resizeBilinear(h[0], oh, ow, align, 0, valueScale)}; }};
+}
+
+OpCase resizeScale(std::string name, ocl::Shape in, float scale, bool align) {
+  const ocl::Shape os = ops::scaledShape(in, scale);
+  return {"resizeBilinearScale", std::move(name), {input(in, -3, 3)}, {output(os)},
+          [scale, align](DeviceIo& io) { ops::resizeBilinearScale(io.q, io.in[0], io.out[0], scale, align); },
+          [=](const Hosts& h) { return Hosts{ref::resizeBilinear(h[0], os[2], os[3], align, scale, 1.0)}; }};
+}
+}  // namespace
 
 std::vector<OpCase> resizeCases() {
   std::vector<OpCase> cases;
@@ -23,19 +43,9 @@ std::vector<OpCase> resizeCases() {
       {{2, 2, 9, 11}, 4, 23, false, 1.f},      // size= with half-pixel centres
       {{1, 3, 2, 3, 5}, 5, 9, true, 0.25f}};   // 5-D (B, C, T, H, W)
   for (const auto& c : sized)
-    cases.push_back({"resizeBilinear",
-                     ocl::shapeString(c.in) + " to " + std::to_string(c.oh) + "x" + std::to_string(c.ow) +
-                         (c.align ? " align" : " half-pixel") + " x" + std::to_string(c.valueScale),
-                     [c](ocl::Runtime& rt, std::mt19937& rng) {
-                       auto x = randomHost(rng, c.in, -3, 3);
-                       ocl::Shape os = c.in;
-                       os[os.size() - 2] = c.oh;
-                       os[os.size() - 1] = c.ow;
-                       ocl::Tensor dx = toDevice(rt, x), out(rt, os);
-                       ops::resizeBilinear(rt.queue(0), dx, out, c.align, c.valueScale);
-                       return compare(toHost(rt.queue(0), out),
-                                      ref::resizeBilinear(x, c.oh, c.ow, c.align, 0, c.valueScale));
-                     }});
+    cases.push_back(resize(ocl::shapeString(c.in) + " to " + std::to_string(c.oh) + "x" + std::to_string(c.ow) +
+                               (c.align ? " align" : " half-pixel") + " x" + std::to_string(c.valueScale),
+                           input(c.in, -3, 3), output(resized(c.in, c.oh, c.ow)), c.align, c.valueScale));
   struct Scaled {
     ocl::Shape in;
     float scale;
@@ -46,23 +56,17 @@ std::vector<OpCase> resizeCases() {
                                       {{1, 4, 34, 60}, 0.5f, false}, {{1, 2, 9, 13}, 2.f, false},
                                       {{1, 2, 9, 13}, 0.75f, false}, {{1, 2, 9, 13}, 0.5f, true}};
   for (const auto& c : scaled)
-    cases.push_back({"resizeBilinearScale",
-                     ocl::shapeString(c.in) + " scale " + std::to_string(c.scale) + (c.align ? " align" : ""),
-                     [c](ocl::Runtime& rt, std::mt19937& rng) {
-                       auto x = randomHost(rng, c.in, -3, 3);
-                       const ocl::Shape os = ops::scaledShape(c.in, c.scale);
-                       ocl::Tensor dx = toDevice(rt, x), out(rt, os);
-                       ops::resizeBilinearScale(rt.queue(0), dx, out, c.scale, c.align);
-                       return compare(toHost(rt.queue(0), out),
-                                      ref::resizeBilinear(x, os[2], os[3], c.align, c.scale, 1.0));
-                     }});
-  cases.push_back({"resizeBilinear", "view in, view out", [](ocl::Runtime& rt, std::mt19937& rng) {
-                     auto x = randomHost(rng, {2, 2, 7, 10});
-                     ViewOutput out(rt, rng, {2, 2, 12, 5}, 1, 1);
-                     ops::resizeBilinear(rt.queue(0), toDeviceView(rt, rng, x, 0, 2), out.view, true, -0.5f);
-                     return out.check(rt.queue(0), ref::resizeBilinear(x, 12, 5, true, 0, -0.5));
-                   }});
-  return allSmall(std::move(cases));
+    cases.push_back(resizeScale(ocl::shapeString(c.in) + " scale " + std::to_string(c.scale) + (c.align ? " align" : ""),
+                                c.in, c.scale, c.align));
+  cases.push_back(resize("view in, view out", input({2, 2, 7, 10}).view(0, 2), output({2, 2, 12, 5}).view(1, 1), true, -0.5f));
+  cases = allSmall(std::move(cases));
+  // The networks' sizes (perf mode): SEA-RAFT's pyramid step, a 1/4 map up to 1/2, the
+  // stabilizer's flows of 8 frames at full size down to 1/4.
+  cases.push_back(atNetworkSize(resizeScale("(1,256,68,120) scale 0.5", {1, 256, 68, 120}, 0.5f, false)));
+  cases.push_back(atNetworkSize(resize("(1,48,68,120) to 136x240 align", input({1, 48, 68, 120}), output({1, 48, 136, 240}), true, 1.f)));
+  cases.push_back(atNetworkSize(
+      resize("(8,2,544,960) to 136x240 align x0.25", input({8, 2, 544, 960}), output({8, 2, 136, 240}), true, 0.25f)));
+  return cases;
 }
 
 }  // namespace bidacl::opcheck

@@ -10,38 +10,47 @@ ocl::Shape widened(ocl::Shape s, int64_t extra) {
   s[1] += extra;
   return s;
 }
+
+// `middle` between channels of `around` before and after it.
+HostTensor embed(const HostTensor& around, const HostTensor& middle, int64_t before, int64_t after) {
+  std::vector<HostTensor> parts;
+  if (before) parts.push_back(ref::channelSlice(around, 0, before));
+  parts.push_back(middle);
+  if (after) parts.push_back(ref::channelSlice(around, around.dim(1) - after, after));
+  return ref::concatChannels(parts);
+}
 }  // namespace
 
-ocl::Tensor toDeviceView(ocl::Runtime& rt, std::mt19937& rng, const HostTensor& h, int64_t before, int64_t after) {
-  ocl::Shape s = h.shape;
-  s[1] = before;
-  std::vector<HostTensor> parts;
-  if (before) parts.push_back(randomHost(rng, s));
-  parts.push_back(h);
-  s[1] = after;
-  if (after) parts.push_back(randomHost(rng, s));
-  return toDevice(rt, ref::concatChannels(parts)).channels(before, h.dim(1));
+Placed placeInput(ocl::Runtime& rt, std::mt19937& rng, const HostTensor& h, const Arg& a) {
+  Placed p;
+  p.before = a.before;
+  p.after = a.after;
+  p.initial = a.before || a.after ? embed(randomHost(rng, widened(h.shape, a.before + a.after)), h, a.before, a.after) : h;
+  p.wide = toDevice(rt, p.initial);
+  p.view = a.before || a.after ? p.wide.channels(a.before, h.dim(1)) : p.wide;
+  return p;
 }
 
-ViewOutput::ViewOutput(ocl::Runtime& rt, std::mt19937& rng, const ocl::Shape& shape, int64_t before, int64_t after)
-    : initial_(randomHost(rng, widened(shape, before + after), -7, 7)), before_(before), after_(after) {
-  wide_ = toDevice(rt, initial_);
-  view = wide_.channels(before, shape[1]);
+Placed placeOutput(ocl::Runtime& rt, std::mt19937& rng, const Arg& a) {
+  if (!a.before && !a.after) {
+    Placed p;
+    p.wide = p.view = ocl::Tensor(rt, a.shape);
+    return p;
+  }
+  Placed p = placeInput(rt, rng, randomHost(rng, a.shape, -7, 7), a);
+  return p;
 }
 
-CaseResult ViewOutput::check(ocl::Queue& q, const HostTensor& reference, double tol) const {
-  if (reference.shape != view.shape()) {
+CaseResult checkPlaced(ocl::Queue& q, const Placed& p, const HostTensor& expected, double tol, bool flat) {
+  if (expected.shape != p.view.shape() && !(flat && expected.count() == p.view.count())) {
     CaseResult r;
     r.tolerance = tol;
     r.maxError = INFINITY;
-    r.detail = "view " + ocl::shapeString(view.shape()) + " vs reference " + ocl::shapeString(reference.shape);
+    r.detail = "shape " + ocl::shapeString(p.view.shape()) + " vs reference " + ocl::shapeString(expected.shape);
     return r;
   }
-  std::vector<HostTensor> parts;
-  if (before_) parts.push_back(ref::channelSlice(initial_, 0, before_));
-  parts.push_back(reference);
-  if (after_) parts.push_back(ref::channelSlice(initial_, initial_.dim(1) - after_, after_));
-  return compare(toHost(q, wide_), ref::concatChannels(parts), tol);
+  if (p.initial.data.empty()) return compare(toHost(q, p.wide), HostTensor(p.wide.shape(), expected.data), tol);
+  return compare(toHost(q, p.wide), embed(p.initial, expected, p.before, p.after), tol);
 }
 
 }  // namespace bidacl::opcheck

@@ -3,24 +3,21 @@
 
 namespace bidacl::opcheck {
 
-// Channel views for op cases: tensors that are channels [before, before + C) of a wider
-// tensor whose other channels hold random values.
-
-// h on the device as such a view (the view keeps the wide storage alive).
-ocl::Tensor toDeviceView(ocl::Runtime& rt, std::mt19937& rng, const HostTensor& h, int64_t before, int64_t after);
-
-// An output view of `shape` inside a wider random tensor; check() downloads the whole
-// wide tensor and compares it with the reference in the view and with the initial
-// values elsewhere, so writes outside the view are caught.
-struct ViewOutput {
-  ViewOutput(ocl::Runtime& rt, std::mt19937& rng, const ocl::Shape& shape, int64_t before, int64_t after);
-  CaseResult check(ocl::Queue& q, const HostTensor& reference, double tol = 1e-5) const;
-  ocl::Tensor view;
-
- private:
-  ocl::Tensor wide_;
-  HostTensor initial_;
-  int64_t before_, after_;
+// A case's tensor as the harness placed it on the device: `view` is what the op sees,
+// channels [before, before + C) of `wide`, whose initial values `initial` holds (empty
+// for a dense output, which starts uninitialised).
+struct Placed {
+  ocl::Tensor wide, view;
+  HostTensor initial;
+  int64_t before = 0, after = 0;
 };
+
+// An input holding h, as the view `a` declares (random values around it).
+Placed placeInput(ocl::Runtime& rt, std::mt19937& rng, const HostTensor& h, const Arg& a);
+// A fresh output of `a`'s shape (a view inside random values in ±7, or a dense tensor).
+Placed placeOutput(ocl::Runtime& rt, std::mt19937& rng, const Arg& a);
+// The whole of p's tensor against `expected` in the view and the initial values outside
+// it (so writes outside the view are caught). flat: compare values only (the op chose the layout).
+CaseResult checkPlaced(ocl::Queue& q, const Placed& p, const HostTensor& expected, double tol, bool flat = false);
 
 }  // namespace bidacl::opcheck

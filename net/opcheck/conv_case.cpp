@@ -1,0 +1,70 @@
+#include "net/opcheck/conv_case.h"
+
+#include <cmath>
+#include <memory>
+
+#include "net/reference/conv.h"
+
+namespace bidacl::opcheck {
+namespace {
+using Layer = std::shared_ptr<ops::ConvLayer>;
+
+std::array<int, 3> strides(const ConvSpec& s) { return {s.x.size() == 5 ? s.stride : 1, s.stride, s.stride}; }
+
+std::array<int, 3> pads(const ConvSpec& s) {
+  std::array<int, 3> pad{0, 0, 0};
+  for (int i = 0; i < 3; ++i)
+    if (const size_t d = s.w.size() - 3 + i; d >= 2) pad[i] = static_cast<int>(s.w[d] / 2);
+  return pad;
+}
+
+ocl::Shape outputShape(const ConvSpec& s) {
+  ocl::Shape out = s.x;
+  out[1] = s.w[0];
+  const auto stride = strides(s), pad = pads(s);
+  for (size_t d = 2; d < s.x.size(); ++d) {
+    const size_t i = d + 3 - s.x.size();
+    out[d] = (s.x[d] + 2 * pad[i] - s.w[d]) / stride[i] + 1;
+  }
+  return out;
+}
+
+Layer makeLayer(const ConvSpec& s, ocl::Runtime& rt, const HostTensor& w, const HostTensor& b) {
+  if (s.x.size() == 5) {
+    ops::Conv3dOptions o = ops::Conv3dOptions{}.stride(s.stride);
+    o.plan = s.plan;
+    return std::make_shared<ops::Conv3d>(rt, w, b, o);
+  }
+  ops::Conv2dOptions o = ops::Conv2dOptions{}.stride(s.stride).grouped(s.groups);
+  o.plan = s.plan;
+  return std::make_shared<ops::Conv2d>(rt, w, b, o);
+}
+}  // namespace
+
+OpCase convCase(std::string op, std::string name, const ConvSpec& s) {
+  int64_t fan = 1;
+  for (size_t i = 1; i < s.w.size(); ++i) fan *= s.w[i];
+  const float bound = 1.f / std::sqrt(static_cast<float>(fan));
+  const ocl::Shape os = outputShape(s);
+  std::vector<Arg> in = {input(s.x), input(s.w, -bound, bound), input({s.w[0]}, -0.5f, 0.5f)};
+  if (s.residual) in.push_back(input(os));
+  Arg out = output(os);
+  if (s.views) {
+    in[0].view(2, 1);
+    if (s.residual) in[3].view(3, 1);
+    out.view(1, 1);
+  }
+  return {std::move(op), std::move(name), std::move(in), {std::move(out)},
+          [s](DeviceIo& io) {
+            if (!io.cache.has_value()) io.cache = makeLayer(s, io.rt, io.host[1], io.host[2]);
+            const ops::ConvLayer& layer = *std::any_cast<Layer&>(io.cache);
+            layer.forward(io.q, io.in[0], io.out[0], s.act, s.residual ? &io.in[3] : nullptr);
+            io.note = layer.plan(s.x).describe();
+          },
+          [s](const Hosts& h) {
+            return Hosts{ref::conv3d(h[0], h[1], h[2], strides(s), pads(s), s.groups, s.act, s.residual ? &h[3] : nullptr)};
+          },
+          s.inSmall};
+}
+
+}  // namespace bidacl::opcheck
