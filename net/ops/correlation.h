@@ -53,9 +53,10 @@ CorrPyramid allPairsPyramid(Queue& q, const Tensor& f1, const Tensor& f2, int le
 // (N, h, w, C); level i of f2 is level i−1 average-pooled 2×2 (floor sizes), which
 // equals SEA-RAFT's ×0.5 bilinear resize and, by linearity, RAFT's pooled volume. It
 // needs C·(H1·W1 + 4/3·H2·W2) floats instead of 4/3·H1·W1·H2·W2 (at 1/8 of 720p: 20 MB
-// instead of 1.1 GB). Measured on the 2-core PoCL CPU (bench_gather): at 1/8 of 720p
-// the volume takes ~1.4 CPU-s to build and ~32 CPU-ms per lookup, the features ~20 ms
-// and ~82 ms per lookup, so this path wins up to ~28 lookups per pyramid (RAFT runs 10
+// instead of 1.1 GB). Measured on the 2-core PoCL CPU as the CPU time of all its threads
+// (`bidacl selftest --perf --op corrLookup` times these shapes' wall time): at 1/8 of
+// 720p the volume takes ~1.4 CPU-s to build and ~32 CPU-ms per lookup, the features
+// ~20 ms and ~82 ms per lookup, so this path wins up to ~28 lookups per pyramid (RAFT runs 10
 // to 20); at 1/8 of 128×256 the stored volume is cheaper (1 ms, then 0.7 vs 1.7 ms).
 struct CorrFeatures {
   Tensor f1;
