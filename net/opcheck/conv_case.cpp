@@ -64,7 +64,7 @@ OpCase convCase(std::string op, std::string name, const ConvSpec& s) {
           [s](const Hosts& h) {
             return Hosts{ref::conv3d(h[0], h[1], h[2], strides(s), pads(s), s.groups, s.act, s.residual ? &h[3] : nullptr)};
           },
-          s.inSmall};
+          s.inSmall, 1e-5, {2.0 * fan * ocl::shapeCount(os)}};
 }
 
 }  // namespace bidacl::opcheck

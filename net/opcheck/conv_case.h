@@ -30,7 +30,8 @@ struct ConvSpec {
 // Conv2d or Conv3d (as x's rank says), padding k/2, weights in ±1/sqrt(fan_in) (as PyTorch
 // initialises them), bias in ±0.5, against the double-accumulating reference. Views put
 // the input in channels [2, 2+C), the output in [1, 1+O), the residual in [3, 3+O) of
-// wider tensors. The report names the plan the layer took.
+// wider tensors. The report names the plan the layer took; perf mode counts 2·fan_in
+// FLOPs per output element and times the forward pass alone (the layer is built once).
 OpCase convCase(std::string op, std::string name, const ConvSpec& s);
 
 }  // namespace bidacl::opcheck

@@ -191,64 +191,59 @@ void addTfclNetworkCases(std::vector<OpCase>& cases) {
     for (auto window : {ops::CorrWindow::Row1x9, ops::CorrWindow::Box3x3}) {
       cases.push_back(atNetworkSize(localCorrelation(windowName(window) + at, l, r, window, false)));
       cases.push_back(atNetworkSize(warpLocalCorrelation(
-          windowName(window) + at, l, r, derived([d](std::mt19937& rng, const Hosts&) {
-            HostTensor f = smoothField(rng, d, 10.f, 0.005f, 0.f);
-            for (auto& v : f.data) v -= 15.f;
-            return f;
-          }),
+          windowName(window) + at, l, r, derived([d](std::mt19937& rng, const Hosts&) { return smoothField(rng, d, 10.f, 0.005f, 0.f, -15.f); }),
           window, false)));
     }
   }
 }
 
+// Two perf cases: one that builds what `make` builds (a pyramid, a feature pyramid) and
+// one that looks up (`lookup`) into what its first launch built.
+template <class Make, class Lookup>
+void addBuildAndLookup(std::vector<OpCase>& cases, const std::string& op, const std::string& built, const std::string& at,
+                       const std::vector<Arg>& in, int64_t channels, Make make, Lookup lookup, Work buildWork,
+                       Work lookupWork) {
+  const ocl::Shape os = {in[0].shape[0], channels, in[0].shape[2], in[0].shape[3]};
+  cases.push_back(atNetworkSize({op, built + at, in, {}, [make](DeviceIo& io) { make(io); }, {}}, buildWork));
+  cases.push_back(atNetworkSize({op, "lookup into the " + built + at, in, {output(os)},
+                                 [make, lookup](DeviceIo& io) {
+                                   using Built = decltype(make(io));
+                                   if (!io.cache.has_value()) io.cache = make(io);
+                                   lookup(io, std::any_cast<Built&>(io.cache));
+                                 },
+                                 {}},
+                                lookupWork));
+}
+
 // RAFT's all-pairs correlation (256 channels at 1/8) and RAFT-Stereo's row correlation
-// (256 channels at 1/4): 4 levels, radius 4. A lookup reads the pyramid its first launch built.
+// (256 channels at 1/4): 4 levels, radius 4. Bytes: the features read, the levels written;
+// a lookup's flow read, output written, and its taps' reads (4 per sample).
 void addPyramidNetworkCases(std::vector<OpCase>& cases) {
+  const auto corrLookup = [](DeviceIo& io, const auto& built) { ops::corrLookup(io.q, built, io.in[2], io.out[0]); };
   for (auto [h, w] : {std::pair<int64_t, int64_t>{16, 32}, {90, 160}}) {
-    const double hw = double(h) * w;
+    const double hw = double(h) * w, featureBytes = 2 * 4.0 * 256 * hw;
     const std::string at = " at " + std::to_string(h) + "x" + std::to_string(w);
     const std::vector<Arg> in = {features({1, 256, h, w}), features({1, 256, h, w}), input({1, 2, h, w}, -4, 4)};
-    std::vector<Arg> levels;
-    appendLevels(levels);
-    cases.push_back(atNetworkSize({"corrLookup", "pyramid" + at, in, levels,
-                                   [](DeviceIo& io) { assignLevels(io, ops::allPairsPyramid(io.q, io.in[0], io.in[1], kLevels)); },
-                                   {}},
-                                  {2.0 * 256 * hw * hw}));
-    cases.push_back(atNetworkSize({"corrLookup", "stored lookup" + at, in, {output({1, 324, h, w})},
-                                   [](DeviceIo& io) {
-                                     if (!io.cache.has_value()) io.cache = ops::allPairsPyramid(io.q, io.in[0], io.in[1], kLevels);
-                                     ops::corrLookup(io.q, std::any_cast<ops::CorrPyramid&>(io.cache), io.in[2], io.out[0]);
-                                   },
-                                   {}},
-                                  {0, 4.0 * (2 + 324 + 400) * hw}));
-    cases.push_back(atNetworkSize({"corrLookup", "volume-free features" + at, in, {},
-                                   [](DeviceIo& io) { ops::corrFeatures(io.q, io.in[0], io.in[1], kLevels); }, {}},
-                                  {0, 2 * 2 * 4.0 * 256 * hw}));
-    cases.push_back(atNetworkSize({"corrLookup", "volume-free lookup" + at, in, {output({1, 324, h, w})},
-                                   [](DeviceIo& io) {
-                                     if (!io.cache.has_value()) io.cache = ops::corrFeatures(io.q, io.in[0], io.in[1], kLevels);
-                                     ops::corrLookup(io.q, std::any_cast<ops::CorrFeatures&>(io.cache), io.in[2], io.out[0]);
-                                   },
-                                   {}},
-                                  {0, 4.0 * (2 + 324 + 256 + 256 * 4 / 3.0) * hw}));
+    const Work lookup = {0, 4.0 * (2 + 324 + 4 * 324) * hw};
+    addBuildAndLookup(
+        cases, "corrLookup", "pyramid", at, in, 324,
+        [](DeviceIo& io) { return ops::allPairsPyramid(io.q, io.in[0], io.in[1], kLevels); }, corrLookup,
+        {2.0 * 256 * hw * hw, featureBytes + 4.0 * hw * hw * (1 + 1 / 4. + 1 / 16. + 1 / 64.)}, lookup);
+    addBuildAndLookup(
+        cases, "corrLookup", "feature pyramid", at, in, 324,
+        [](DeviceIo& io) { return ops::corrFeatures(io.q, io.in[0], io.in[1], kLevels); }, corrLookup,
+        {0, 2 * featureBytes}, {0, lookup.bytes + 4.0 * 256 * hw * (1 + 4 / 3.)});
   }
   for (auto [h, w] : {std::pair<int64_t, int64_t>{32, 64}, {180, 320}}) {
     const double hw = double(h) * w;
     const std::string at = " at " + std::to_string(h) + "x" + std::to_string(w);
     const std::vector<Arg> in = {features({1, 256, h, w}), features({1, 256, h, w}), input({1, 2, h, w}, -40, 0)};
-    std::vector<Arg> levels;
-    appendLevels(levels);
-    cases.push_back(atNetworkSize({"rowLookup", "row pyramid" + at, in, levels,
-                                   [](DeviceIo& io) { assignLevels(io, ops::rowPyramid(io.q, io.in[0], io.in[1], kLevels)); },
-                                   {}},
-                                  {2.0 * 256 * hw * w}));
-    cases.push_back(atNetworkSize({"rowLookup", "row lookup" + at, in, {output({1, 36, h, w})},
-                                   [](DeviceIo& io) {
-                                     if (!io.cache.has_value()) io.cache = ops::rowPyramid(io.q, io.in[0], io.in[1], kLevels);
-                                     ops::rowLookup(io.q, std::any_cast<ops::RowCorrPyramid&>(io.cache), io.in[2], io.out[0]);
-                                   },
-                                   {}},
-                                  {0, 4.0 * (2 + 36 + 80) * hw}));
+    addBuildAndLookup(
+        cases, "rowLookup", "row pyramid", at, in, 36,
+        [](DeviceIo& io) { return ops::rowPyramid(io.q, io.in[0], io.in[1], kLevels); },
+        [](DeviceIo& io, const ops::RowCorrPyramid& p) { ops::rowLookup(io.q, p, io.in[2], io.out[0]); },
+        {2.0 * 256 * hw * w, 2 * 4.0 * 256 * hw + 4.0 * hw * w * (1 + 1 / 2. + 1 / 4. + 1 / 8.)},
+        {0, 4.0 * (2 + 36 + 2 * 36) * hw});
   }
 }
 

@@ -31,9 +31,9 @@ ref::HostTensor awkwardFlow(std::mt19937& rng, ocl::Shape shape) {
   return f;
 }
 
-ref::HostTensor smoothField(std::mt19937& rng, ocl::Shape shape, float offset, float slope, float noise) {
+ref::HostTensor smoothField(std::mt19937& rng, ocl::Shape shape, float offset, float slope, float noise, float centre) {
   ref::HostTensor f(shape);
-  std::uniform_real_distribution<float> uo(-offset, offset), us(-slope, slope), un(-noise, noise);
+  std::uniform_real_distribution<float> uo(centre - offset, centre + offset), us(-slope, slope), un(-noise, noise);
   for (int64_t n = 0; n < shape[0]; ++n)
     for (int64_t c = 0; c < shape[1]; ++c) {
       const float o = uo(rng), sx = us(rng), sy = us(rng);

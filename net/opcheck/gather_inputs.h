@@ -13,9 +13,10 @@ namespace bidacl::opcheck {
 ref::HostTensor awkwardFlow(std::mt19937& rng, ocl::Shape shape);
 
 // A smooth field (N, C, H, W) per item and channel: offset + sx·x + sy·y + noise, with
-// offset within ±offset, slopes within ±slope and noise within ±noise. Flows and
+// offset within centre ± offset, slopes within ±slope and noise within ±noise. Flows and
 // disparities the networks produce look like this; a small slope keeps the explicitly
 // vectorised gathers on their fast path, a large offset carries samples off the image.
-ref::HostTensor smoothField(std::mt19937& rng, ocl::Shape shape, float offset, float slope, float noise);
+ref::HostTensor smoothField(std::mt19937& rng, ocl::Shape shape, float offset, float slope, float noise,
+                            float centre = 0.f);
 
 }  // namespace bidacl::opcheck

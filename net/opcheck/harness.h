@@ -79,7 +79,10 @@ struct Work {
 // kernel and every plan (awkward sizes, views, batches above 1) at a cost a simulator
 // such as Oclgrind, which interprets every work-item, can afford.
 // network: a size the networks run at, for perf mode only (too large to check against
-// the reference in a selftest).
+// the reference in a selftest). For example:
+//   {"mul", "(2,3,7,5)", {input(s), input(s, 0, 1)}, {output(s)},
+//    [](DeviceIo& io) { ops::mul(io.q, io.in[0], io.in[1], io.out[0]); },
+//    [](const Hosts& h) { return Hosts{ref::mul(h[0], h[1])}; }, /*small=*/true}
 struct OpCase {
   std::string op;
   std::string name;

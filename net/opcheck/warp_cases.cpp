@@ -8,8 +8,8 @@ namespace {
 Arg flowOf(ocl::Shape s) {
   return derived([s](std::mt19937& rng, const Hosts&) { return awkwardFlow(rng, s); });
 }
-Arg smooth(ocl::Shape s, float offset, float slope, float noise) {
-  return derived([=](std::mt19937& rng, const Hosts&) { return smoothField(rng, s, offset, slope, noise); });
+Arg smooth(ocl::Shape s, float offset, float slope, float noise, float centre = 0.f) {
+  return derived([=](std::mt19937& rng, const Hosts&) { return smoothField(rng, s, offset, slope, noise, centre); });
 }
 
 // warp or warpHorizontal of input 0 by input 1 into output 0.
@@ -67,6 +67,11 @@ std::vector<OpCase> warpCases() {
     cases.push_back(
         atNetworkSize(warpCase(false, ocl::shapeString(s) + " random flow", input(s), input(fs, -8, 8), output(s), false)));
   }
+  // TFCL's warp of its 12 right maps (3 per frame, T = 4) by disparities of 5..25 px.
+  for (auto [h, w] : {std::pair<int64_t, int64_t>{32, 64}, {180, 320}})
+    cases.push_back(atNetworkSize(warpCase(true, "(12,256," + std::to_string(h) + "," + std::to_string(w) + ") TFCL's right maps",
+                                           input({12, 256, h, w}), smooth({4, 2, h, w}, 10, 0.005f, 0.f, -15),
+                                           output({12, 256, h, w}), false)));
   return cases;
 }
 
