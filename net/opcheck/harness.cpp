@@ -6,7 +6,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "net/opcheck/views.h"
+#include "net/opcheck/placement.h"
 
 namespace bidacl::opcheck {
 

@@ -1,4 +1,4 @@
-#include "net/opcheck/views.h"
+#include "net/opcheck/placement.h"
 
 #include <cmath>
 
@@ -37,8 +37,7 @@ Placed placeOutput(ocl::Runtime& rt, std::mt19937& rng, const Arg& a) {
     p.wide = p.view = ocl::Tensor(rt, a.shape);
     return p;
   }
-  Placed p = placeInput(rt, rng, randomHost(rng, a.shape, -7, 7), a);
-  return p;
+  return placeInput(rt, rng, randomHost(rng, a.shape, -7, 7), a);
 }
 
 CaseResult checkPlaced(ocl::Queue& q, const Placed& p, const HostTensor& expected, double tol, bool flat) {
