@@ -17,7 +17,7 @@ const std::vector<Option> kOptions = {
     {"op", true, "", "check only the ops whose name contains this (repeatable)", {}, {}, {}, /*repeatable=*/true},
     {"size", true, "full",
      "full, or small: fewer, smaller cases that still reach every kernel and plan (simulators); network: the "
-     "networks' sizes (with --perf; default there)"},
+     "networks' sizes (for --perf, its default there)"},
     {"seed", true, "1", "seed of the random inputs (each case's own inputs also depend on its name)", integer(0, 4294967295.0)},
     {"list", false, "", "list the chosen cases (op and name) without running them"},
     {"perf", false, "", "time the chosen cases instead of checking them: per launch, GFLOP/s, GB/s"},
@@ -58,21 +58,8 @@ int timeCases(const std::vector<opcheck::OpCase>& cases, ocl::Runtime& rt, unsig
   return failed ? 1 : 0;
 }
 
-int run(const std::vector<std::string>& argv) {
-  Args args("selftest", kOptions, argv);
-  const bool perf = args.flag("perf");
-  const auto size = opcheck::parseSizeClass(args.has("size") || !perf ? args.get("size") : "network");
-  const auto cases = opcheck::selectCases(everyCase(), args.getAll("op"), size);
-  if (args.flag("list")) {
-    for (const auto& c : cases) std::printf("%-20s %s\n", c.op.c_str(), c.name.c_str());
-    std::printf("%zu cases\n", cases.size());
-    return 0;
-  }
-  const auto seed = static_cast<unsigned>(args.getInt("seed"));
-  ocl::Runtime rt(args.get("device"));
-  printDevice(rt);
-  if (perf) return timeCases(cases, rt, seed, args.getInt("reps"));
-  if (size == opcheck::SizeClass::Network) throw std::invalid_argument("--size network: those cases are for --perf only");
+// Each case against its reference: a line per case, a summary, non-zero on a mismatch.
+int checkCases(const std::vector<opcheck::OpCase>& cases, ocl::Runtime& rt, unsigned seed) {
   int failed = 0, passed = 0;
   double seconds = 0;
   for (const auto& c : cases) {
@@ -87,6 +74,24 @@ int run(const std::vector<std::string>& argv) {
   }
   std::printf("%d passed, %d failed (%.1f s)\n", passed, failed, seconds);
   return failed ? 1 : 0;
+}
+
+int run(const std::vector<std::string>& argv) {
+  Args args("selftest", kOptions, argv);
+  const bool perf = args.flag("perf"), list = args.flag("list");
+  const auto size = opcheck::parseSizeClass(args.has("size") || !perf ? args.get("size") : "network");
+  if (size == opcheck::SizeClass::Network && !perf && !list)
+    throw std::invalid_argument("--size network: those cases are for --perf (or --list) only");
+  const auto cases = opcheck::selectCases(everyCase(), args.getAll("op"), size);
+  if (list) {
+    for (const auto& c : cases) std::printf("%-20s %s\n", c.op.c_str(), c.name.c_str());
+    std::printf("%zu cases\n", cases.size());
+    return 0;
+  }
+  const auto seed = static_cast<unsigned>(args.getInt("seed"));
+  ocl::Runtime rt(args.get("device"));
+  printDevice(rt);
+  return perf ? timeCases(cases, rt, seed, args.getInt("reps")) : checkCases(cases, rt, seed);
 }
 
 }  // namespace
