@@ -7,10 +7,16 @@
 // convolutions with a weight matrix per item (WEIGHT_ITEMS in conv.cl). The host
 // transforms the weights (G g Gᵀ) once, at load (net/ops/conv_winograd.cpp).
 //
-// Tiles: the output images (n, t) of oi are cut into 4×4 tiles, tile p = ((n·oi.t + t)·th
-// + ty)·tw + tx with th = ⌈oi.h/4⌉, tw = ⌈oi.w/4⌉. A launch handles a chunk of whole rows
-// of tiles, p0 … p0+pc−1; the transformed values live at v[(ξ·C + c)·pc + p − p0] for
-// the 36 positions ξ of the 6×6 (input) or m[(ξ·O + o)·pc + p − p0] (output) transform.
+// A 3×3×KT kernel (KT > 1) sums KT such 2-D convolutions of neighbouring frames, so
+// its products are KT-tap convolutions over the frames of the transformed values.
+//
+// Tiles: each output image (frame) of oi is cut into 4×4 tiles, th = ⌈oi.h/4⌉ rows of
+// tw = ⌈oi.w/4⌉. A launch handles a chunk of item n: frames f0 … f0+nf−1 (input frames
+// for the input transform, zeros outside the input; output frames for the output one)
+// and in each of them the tile rows ty0 … ty0+nty−1. Its work-item r takes frame
+// f0 + r / nty, tile row ty0 + r % nty, and its values live at
+// v[(ξ·C + c)·nrows·tw + r·tw + tx] (or m[(ξ·O + o)·…]) for the 36 positions ξ of the
+// 6×6 transform, nrows = nf·nty.
 
 // Bᵀ·u for one column (or row) u of six values.
 #define B_T(u, r)                                   \
@@ -76,18 +82,17 @@ inline void stage_row(float seg[SEGW], const __global float* xc, int y, conv_ima
 }
 
 // One work-item per (row of tiles, input channel): the row's six input rows staged
-// with their zero padding, then 16 tiles at a time as vector lanes. Tile q of the
-// chunk (rows row0 … row0+nrows−1 of every image's tiles) is r·tw + tx.
-__kernel void winograd_input(CTENSOR(x), conv_images xi, conv_images oi, conv_geometry g, TENSOR(v), int row0,
-                             int nrows) {
+// with their zero padding, then 16 tiles at a time as vector lanes.
+__kernel void winograd_input(CTENSOR(x), conv_images xi, conv_images oi, conv_geometry g, TENSOR(v), int n, int f0,
+                             int ty0, int nty, int nrows) {
   const int r = get_global_id(0), c = get_global_id(1);
   if (r >= nrows) return;
-  const int tw = (oi.w + 3) / 4, th = (oi.h + 3) / 4, tr = row0 + r;
-  const int ty = tr % th, image = tr / th, t = image % oi.t, n = image / oi.t;
-  const __global float* xc = PTR(x) + n * xi.ns + c * xi.cs + t * xi.ts;
+  const int tw = (oi.w + 3) / 4, t = f0 + r / nty, ty = ty0 + r % nty;
+  const bool frameIn = t >= 0 && t < xi.t;
+  const __global float* xc = PTR(x) + n * xi.ns + c * xi.cs + (frameIn ? t : 0) * xi.ts;
   float seg[6][SEGW];
 #pragma unroll
-  for (int i = 0; i < 6; ++i) stage_row(seg[i], xc, ty * 4 - g.ph + i, xi, g.pw);
+  for (int i = 0; i < 6; ++i) stage_row(seg[i], xc, frameIn ? ty * 4 - g.ph + i : -1, xi, g.pw);
   const int pc = nrows * tw, xiStride = xi.c * pc;
   __global float* vr = PTR(v) + c * pc + r * tw;
   for (int b = 0; b < tw; b += 16) {
@@ -145,11 +150,10 @@ inline void interleave4(const float16 y[4], float16 out[4]) {
 // with the bias, the residual and the activation (conv_direct's epilogue). Blocks that
 // reach past the output's last column are written value by value.
 __kernel void winograd_output(CTENSOR(m), conv_images oi, CTENSOR(bias), TENSOR(out), CTENSOR(res), int res_ns,
-                              int row0, int nrows) {
+                              int n, int f0, int ty0, int nty, int nrows) {
   const int r = get_global_id(0), o = get_global_id(1);
   if (r >= nrows) return;
-  const int tw = (oi.w + 3) / 4, th = (oi.h + 3) / 4, tr = row0 + r;
-  const int ty = tr % th, image = tr / th, t = image % oi.t, n = image / oi.t;
+  const int tw = (oi.w + 3) / 4, t = f0 + r / nty, ty = ty0 + r % nty;
   const int pc = nrows * tw, xiStride = oi.c * pc;
   const __global float* mr = PTR(m) + o * pc + r * tw;
   const float b = PTR(bias)[o];

@@ -128,13 +128,17 @@ std::vector<OpCase> convCases() {
       Spec({2, 3, 11, 15}, {9, 3, 7, 7}, Act::ReLU).s(2).res().view().force(plan(P::Direct, 1, 8, 1, 16, false)),
       Spec({1, 5, 9, 23}, {5, 1, 7, 7}).g(5).force(plan(P::Depthwise, 4, 1, 2, 8)),
       // Winograd F(4×4, 3×3): whole and partial tiles, output channels that do not fill a
-      // block, views, batches, several chunks of tiles, (1,3,3) 3-D kernels, a forced plan.
+      // block, views, batches, chunks of frames and of tile rows, (1,3,3) and 3×3×3
+      // kernels (zero frames at both ends, chunks that share frames), a forced plan.
       Spec({1, 16, 8, 16}, {16, 16, 3, 3}).small(),
       Spec({2, 20, 9, 37}, {24, 20, 3, 3}, Act::ReLU).res().view().small(),
       Spec({1, 32, 5, 7}, {17, 32, 3, 3}, Act::Sigmoid),
       Spec({1, 18, 1, 3}, {16, 18, 3, 3}),
       Spec({2, 64, 60, 64}, {64, 64, 3, 3}, Act::ReLU).res(),
+      Spec({1, 64, 120, 64}, {64, 64, 3, 3}),
       Spec({1, 16, 3, 6, 10}, {16, 16, 1, 3, 3}, Act::GELU).res().view(),
+      Spec({1, 16, 5, 6, 10}, {16, 16, 3, 3, 3}, Act::ReLU).res().view().small(),
+      Spec({1, 48, 6, 40, 40}, {32, 48, 3, 3, 3}, Act::LeakyReLU001),
       Spec({1, 3, 7, 9}, {5, 3, 3, 3}).force(plan(P::Winograd, 16, 8, 1, 1)).small(),
       // 3-D: the GRU's separable kernels, the flow head's 3×3×3, a pointwise one.
       Spec({1, 5, 3, 5, 45}, {7, 5, 1, 1, 15}, Act::GELU),

@@ -73,7 +73,7 @@ int packing(const ConvPlan& p) {
 
 std::vector<float> pack(const std::vector<float>& w, int key, int outChannels, int cin, int taps) {
   if (key > 0) return packBlocked(w, outChannels, cin, taps, key);
-  return key < 0 ? winograd::transformWeights(w, outChannels, cin, -key) : w;
+  return key < 0 ? winograd::transformWeights(w, outChannels, cin, taps / 9, -key) : w;
 }
 
 void validate(const ConvPlan& p, const ConvGeometry& g, int outChannels, int cin, const char* name) {
@@ -87,8 +87,8 @@ void validate(const ConvPlan& p, const ConvGeometry& g, int outChannels, int cin
               name, "the tiled plan's tile does not divide its work-group: " + p.describe());
       break;
     case ConvPlan::Path::Winograd:
-      require(winograd::eligible({outChannels, cin, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw}) && g.pt == 0, name,
-              "the Winograd path takes ungrouped 3×3 stride-1 2-D convolutions");
+      require(winograd::eligible({outChannels, cin, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw}), name,
+              "the Winograd path takes ungrouped 3×3 convolutions of stride 1");
       require(p.vw >= 1 && p.ob >= 1, name, "empty block in plan");
       break;
     case ConvPlan::Path::Depthwise:
