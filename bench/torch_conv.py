@@ -1,7 +1,8 @@
 """PyTorch's CPU time for bench_conv's shapes, on the same machine in the same run.
 
-bench_conv calls this with its shapes as JSON (label, x, w, stride, groups); it prints
-one line per shape, "label<TAB>ms per call", for conv + ReLU with padding k//2 in
+bench_conv calls this with its shapes as JSON (label, x, w, stride, groups, padding); it
+prints one line per shape, "label<TAB>ms per call", for conv + ReLU (padding k//2 where
+the shape gives none) in
 float32 on all cores (torch's own thread pool), best of the calls made in
 --min-seconds. Run with Debian's /usr/bin/python3 (python3-torch).
 """
@@ -24,7 +25,7 @@ def main():
             x = torch.rand(s["x"]) * 2 - 1
             w = (torch.rand(s["w"]) * 2 - 1) / (s["w"][1] * max(1, torch.tensor(s["w"][2:]).prod().item())) ** 0.5
             b = torch.rand(s["w"][0]) * 0.2 - 0.1
-            pad = [k // 2 for k in s["w"][2:]]
+            pad = s.get("padding") or [k // 2 for k in s["w"][2:]]
             conv = F.conv3d if len(s["w"]) == 5 else F.conv2d
             run = lambda: F.relu(conv(x, w, b, stride=s["stride"], padding=pad, groups=s["groups"]))
             run()
