@@ -443,10 +443,11 @@ Row benchShape(ocl::Runtime& rt, std::mt19937& rng, const Shape& s, bool quick, 
   return row;
 }
 
-// The GRU's elementwise tail and a weighted sum at the 1/4-resolution GRU size of a
-// 256×512 frame: memory-bound ops for the roofline's left side.
+// The GRU's elementwise tail and a weighted sum on the stabilizer's full-resolution maps of
+// a 4-frame 256×512 window (96 MiB a tensor, beyond any cache, as the triad's arrays):
+// memory-bound ops for the roofline's left side.
 std::vector<Row> memoryOps(ocl::Runtime& rt, double minSeconds) {
-  const ocl::Shape shape{1, 128, 64, 128};
+  const ocl::Shape shape{4, 48, 256, 512};
   ocl::Tensor h(rt, shape), z(rt, shape), qv(rt, shape), out(rt, shape);
   auto& q = rt.queue(0);
   for (const ocl::Tensor* t : {&h, &z, &qv}) ops::fill(q, *t, 0.5f);
@@ -457,8 +458,8 @@ std::vector<Row> memoryOps(ocl::Runtime& rt, double minSeconds) {
     std::function<void()> run;
   };
   const std::vector<Op> opsToTime = {
-      {"gruCombine 128ch @64x128", 3, 16, [&] { ops::gruCombine(q, h, z, qv); }},
-      {"axpby 128ch @64x128", 3, 12, [&] { ops::axpby(q, h, z, out, 0.5f, 2.f); }},
+      {"gruCombine 4x48ch @256x512", 3, 16, [&] { ops::gruCombine(q, h, z, qv); }},
+      {"axpby 4x48ch @256x512", 3, 12, [&] { ops::axpby(q, h, z, out, 0.5f, 2.f); }},
   };
   std::vector<Row> rows;
   for (const Op& op : opsToTime) {

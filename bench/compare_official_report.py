@@ -59,11 +59,12 @@ def plot(d, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (left, right) = plt.subplots(1, 2, figsize=(16, 7.5), gridspec_kw=dict(width_ratios=[1.05, 1]))
+    fig, (left, right, key) = plt.subplots(1, 3, figsize=(20, 8), gridspec_kw=dict(width_ratios=[1.1, 1, 0.42]))
     _bars(left, d)
-    _roofline(right, d)
+    _key(key, _roofline(right, d), d.get("fma_peak_gflops"))
     m = d.get("machine", {})
-    fig.suptitle(f"bidacl against the authors' release (PyTorch), same frames ({d.get('hw', '?')}), "
+    dry = "" if any(r.get("release_s") for r in d["rows"]) else " (dry run: bidacl only)"
+    fig.suptitle(f"bidacl against the authors' release (PyTorch){dry}, same frames ({d.get('hw', '?')}), "
                  f"{m.get('threads', '?')} threads — {m.get('cpu', '?')}, {m.get('date', '')}", fontsize=13)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(path, dpi=110)
@@ -95,7 +96,7 @@ def _bars(ax, d):
                         for r in rows], fontsize=9)
     ax.set_xlim(right=top * (4 if log else 1.3))
     ax.set_xlabel("seconds per frame" + (" (log scale)" if log else "") + " — shorter is faster")
-    ax.legend(loc="lower right")
+    ax.legend(loc="best")
     ax.grid(axis="x", alpha=0.3, which="both")
     ax.set_title("Seconds per frame (ratio: release / bidacl)")
 
@@ -118,12 +119,11 @@ def _roofline(ax, d):
         sel = [p for p in points if p.get("kind") == kind]
         ax.scatter([p["intensity"] for p in sel], [p["gflops"] for p in sel], s=45, color=colours[kind], label=name,
                    zorder=3)
-    middle = (lo * hi) ** 0.5
-    for i, p in enumerate(sorted(points, key=lambda p: p["intensity"])):
-        right_half = p["intensity"] > middle  # labels there go left of their point, inside the axes
-        ax.annotate(p["label"], (p["intensity"], p["gflops"]), textcoords="offset points",
-                    xytext=(-6 if right_half else 6, -12 if i % 2 else 5), ha="right" if right_half else "left",
-                    fontsize=7.5)
+    # Numbers beside the points, their names in the key panel: the shapes cluster near the roof.
+    ordered = sorted(points, key=lambda p: -p["gflops"])
+    for i, p in enumerate(ordered, 1):
+        ax.annotate(str(i), (p["intensity"], p["gflops"]), textcoords="offset points", xytext=(5, 3), fontsize=8,
+                    fontweight="bold")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlim(lo, hi)
@@ -132,8 +132,21 @@ def _roofline(ax, d):
     ax.set_xlabel("arithmetic intensity (FLOP per compulsory byte: inputs, weights, output once)")
     ax.set_ylabel("GFLOP/s")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(loc="lower right", fontsize=8)
+    ax.legend(loc="upper left", fontsize=8)
     ax.set_title("Roofline of bidacl's top kernels")
+    return ordered
+
+
+def _key(ax, ordered, peak):
+    """The roofline's points by number: name, rate and share of the peak."""
+    ax.axis("off")
+    lines = []
+    for i, p in enumerate(ordered, 1):
+        lines.append(f"{i:2d}  {p['label']}")
+        lines.append(f"    {p['gflops']:.0f} GFLOP/s" + (f", {100 * p['gflops'] / peak:.0f} % of peak" if peak else "") +
+                     f", {p['intensity']:.1f} FLOP/B")
+    ax.text(0, 1, "\n".join(lines), transform=ax.transAxes, va="top", fontsize=8, family="monospace")
+    ax.set_title("Roofline points", loc="left")
 
 
 def short_source(by):
