@@ -63,8 +63,9 @@ def plot(d, path):
     _bars(left, d)
     _key(key, _roofline(right, d), d.get("fma_peak_gflops"))
     m = d.get("machine", {})
-    dry = "" if any(r.get("release_s") for r in d["rows"]) else " (dry run: bidacl only)"
-    fig.suptitle(f"bidacl against the authors' release (PyTorch){dry}, same frames ({d.get('hw', '?')}), "
+    against = ("bidacl against the authors' release (PyTorch), same frames" if any(r.get("release_s") for r in d["rows"])
+               else "bidacl alone (dry run: the release was not run), frames")
+    fig.suptitle(f"{against} {d.get('hw', '?')}, "
                  f"{m.get('threads', '?')} threads — {m.get('cpu', '?')}, {m.get('date', '')}", fontsize=13)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(path, dpi=110)
