@@ -130,7 +130,7 @@ def main():
     L = torch.rand(T, 3, H, W) * 255
     R = torch.rand(T, 3, H, W) * 255
     cases = a.cases.split(",")
-    out = dict(hw=a.hw, frames=T, torch=torch.__version__, how=__doc__.split("\n\n")[1].replace("\n", " "),
+    out = dict(hw=a.hw, frames=T, torch=torch.__version__, how=__doc__.split("\n\n")[2].replace("\n", " "),
                cases={}, top_convs=[])
     top = {}
 
