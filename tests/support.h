@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -24,6 +25,15 @@ struct TempDir {
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
   std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+// A dataset rendered by bidacl synth's writer into a fresh temporary directory: `sequences`
+// sequences of `frames` height×width frames under root (dir / "data"); left, right and
+// disparity are the first sequence's streams.
+struct RenderedDataset {
+  TempDir dir;
+  std::filesystem::path root, left, right, disparity;
+  RenderedDataset(int height, int width, int frames, int sequences = 1, uint64_t seed = 1);
 };
 
 // The bidacl tool built beside the tests.

@@ -13,7 +13,6 @@
 #include "video/metrics/temporal.h"
 #include "video/datasets/synthetic.h"
 #include "video/pipeline/classic_pipeline.h"
-#include "video/synth/dataset_writer.h"
 
 using namespace bidacl;
 
@@ -190,15 +189,8 @@ TEST_CASE("the pipeline refuses what it cannot filter") {
 
 TEST_CASE("on a rendered sequence the filter has lower EPE and TEPE than its input, SGBM with holes filled") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("bidacl-filter-synth-" + std::to_string(std::random_device{}()));
-  synth::DatasetOptions data;
-  data.out = dir.string();
-  data.seed = 7;
-  data.scene.height = 96;
-  data.scene.width = 192;
-  data.scene.frames = 8;
-  synth::writeDataset(data);
-  const auto seq = datasets::openSyntheticDataset(dir.string()).front();
+  const test::RenderedDataset data(96, 192, 8, 1, 7);
+  const auto seq = datasets::openSyntheticDataset(data.root.string()).front();
   using Stream = datasets::SyntheticSequence::Stream;
   const auto gt = seq.readAll(Stream::Disparity), valid = seq.validDisparity();
   double epe[2], tepe[2];
@@ -219,7 +211,6 @@ TEST_CASE("on a rendered sequence the filter has lower EPE and TEPE than its inp
     epe[filtered] = metrics::spatialError(frames).at("disp_epe_mean");
     tepe[filtered] = metrics::temporalError(frames).at("disp_temp_epe_mean");
   }
-  fs::remove_all(dir);
   MESSAGE("synthetic: TEPE " << tepe[0] << " -> " << tepe[1] << ", EPE " << epe[0] << " -> " << epe[1]);
   CHECK(tepe[1] < 0.85 * tepe[0]);
   CHECK(epe[1] < epe[0]);

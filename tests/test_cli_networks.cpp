@@ -11,29 +11,15 @@
 #include "tests/support.h"
 #include "video/io/flo.h"
 #include "video/io/pfm.h"
-#include "video/synth/dataset_writer.h"
 
 namespace fs = std::filesystem;
 using namespace bidacl;
 
 namespace {
 
-
 // 4 rendered frames of 64×128 with their ground-truth disparities.
-struct Video {
-  test::TempDir dir;
-  std::string left, right, disparity;
-  Video() {
-    synth::DatasetOptions d;
-    d.out = dir / "data";
-    d.scene.height = 64;
-    d.scene.width = 128;
-    d.scene.frames = 4;
-    synth::writeDataset(d);
-    left = dir / "data/seq0000/left";
-    right = dir / "data/seq0000/right";
-    disparity = dir / "data/seq0000/disparity";
-  }
+struct Video : test::RenderedDataset {
+  Video() : RenderedDataset(64, 128, 4) {}
 };
 
 }  // namespace
@@ -41,7 +27,7 @@ struct Video {
 TEST_CASE("bidacl stabilize writes positive disparities named after its inputs, or refuses") {
   Video v;
   const std::string out = v.dir / "stabilized";
-  auto r = test::runBidacl("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out +
+  auto r = test::runBidacl("stabilize --left " + v.left.string() + " --disparity " + v.disparity.string() + " --out " + out +
                       " --deterministic-weights --window 3 --quiet --summary " + (v.dir / "summary.json"),
                   v.dir.path);
   INFO(r.err);
@@ -51,23 +37,23 @@ TEST_CASE("bidacl stabilize writes positive disparities named after its inputs, 
     CHECK(d.shape == ocl::Shape{1, 64, 128});
   }
   fs::remove_all(out);
-  r = test::runBidacl("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --weights " + v.left +
+  r = test::runBidacl("stabilize --left " + v.left.string() + " --disparity " + v.disparity.string() + " --out " + out + " --weights " + v.left.string() +
                  "/000000.png --quiet",
              v.dir.path);
   CHECK(r.exitCode != 0);
   CHECK(r.err.find("000000.png") != std::string::npos);
-  fs::remove(v.disparity + "/000003.pfm");
-  r = test::runBidacl("stabilize --left " + v.left + " --disparity " + v.disparity + " --out " + out + " --deterministic-weights --quiet",
+  fs::remove(v.disparity.string() + "/000003.pfm");
+  r = test::runBidacl("stabilize --left " + v.left.string() + " --disparity " + v.disparity.string() + " --out " + out + " --deterministic-weights --quiet",
              v.dir.path);
   CHECK(r.exitCode != 0);
-  CHECK(r.err.find("holds 4 frames but " + v.disparity + " holds 3 disparity maps") != std::string::npos);
+  CHECK(r.err.find("holds 4 frames but " + v.disparity.string() + " holds 3 disparity maps") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
 
 TEST_CASE("bidacl flow writes both directions per pair, named after the frame each flow starts from") {
   Video v;
   const std::string out = v.dir / "flow";
-  const auto r = test::runBidacl("flow --method raft --iters 2 --left " + v.left + " --out " + out + " --deterministic-weights --quiet", v.dir.path);
+  const auto r = test::runBidacl("flow --method raft --iters 2 --left " + v.left.string() + " --out " + out + " --deterministic-weights --quiet", v.dir.path);
   INFO(r.err);
   REQUIRE(r.exitCode == 0);
   for (int i = 0; i < 3; ++i) CHECK(io::readFlo(out + "/forward/00000" + std::to_string(i) + ".flo").shape == ocl::Shape{2, 64, 128});
@@ -80,7 +66,7 @@ TEST_CASE("bidacl flow writes both directions per pair, named after the frame ea
 TEST_CASE("bidacl run with a network method: outputs, and the refusals of bad input") {
   Video v;
   const std::string out = v.dir / "result";
-  auto r = test::runBidacl("run --method raftstereo --iters 2 --left " + v.left + " --right " + v.right + " --out " + out +
+  auto r = test::runBidacl("run --method raftstereo --iters 2 --left " + v.left.string() + " --right " + v.right.string() + " --out " + out +
                       " --deterministic-weights --quiet --trace " + (v.dir / "trace.json"),
                   v.dir.path);
   INFO(r.err);
@@ -92,10 +78,10 @@ TEST_CASE("bidacl run with a network method: outputs, and the refusals of bad in
   struct Case {
     std::string args, message;
   };
-  const std::string input = "--method raftstereo --left " + v.left + " --right " + v.right;
+  const std::string input = "--method raftstereo --left " + v.left.string() + " --right " + v.right.string();
   const std::vector<Case> cases = {
       {input + " --weights " + (v.dir / "none.pth"), "none.pth"},
-      {input + " --weights " + v.left + "/000000.png", "000000.png"},
+      {input + " --weights " + v.left.string() + "/000000.png", "000000.png"},
       {input, "needs its checkpoint: give --weights FILE"},
       {input + " --deterministic-weights --weights x.pth", "--weights excludes --deterministic-weights"},
       {input + " --deterministic-weights --iters 0", "--iters: got '0', expected an integer in [1, 1000]"},

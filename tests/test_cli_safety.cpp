@@ -16,26 +16,15 @@
 
 #include "tests/support.h"
 #include "video/io/pfm.h"
-#include "video/synth/dataset_writer.h"
 
 namespace fs = std::filesystem;
 using namespace bidacl;
 
 namespace {
 
-struct Fixture {
-  test::TempDir dir;
-  fs::path left, right;
-  Fixture() {
-    synth::DatasetOptions d;
-    d.out = dir / "data";
-    d.scene.height = 32;
-    d.scene.width = 64;
-    d.scene.frames = 4;
-    synth::writeDataset(d);
-    left = dir.path / "data/seq0000/left";
-    right = dir.path / "data/seq0000/right";
-  }
+// 4 rendered frames of 32×64.
+struct Fixture : test::RenderedDataset {
+  Fixture() : RenderedDataset(32, 64, 4) {}
   std::string input() const { return "--left " + left.string() + " --right " + right.string(); }
   test::ToolRun run(const std::string& args) const { return test::runBidacl("run " + args + " --quiet", dir.path); }
 };
@@ -84,7 +73,7 @@ bool waitFor(const std::function<bool()>& condition, double seconds) {
 
 TEST_CASE("an output that is, lies inside or contains an input is refused and the input stays as it was") {
   Fixture f;
-  const auto before = listing(f.dir.path / "data");
+  const auto before = listing(f.root);
   struct Case {
     fs::path out;
     std::string message;
@@ -92,7 +81,7 @@ TEST_CASE("an output that is, lies inside or contains an input is refused and th
   const std::vector<Case> cases = {
       {f.left, "is the input " + f.left.string()},
       {f.left / "sub", "lies inside the input " + f.left.string()},
-      {f.dir.path / "data", "contains the input " + f.left.string()},
+      {f.root, "contains the input " + f.left.string()},
       {f.left / "000000.png", "lies inside the input"},
   };
   for (const auto& c : cases) {
@@ -102,7 +91,7 @@ TEST_CASE("an output that is, lies inside or contains an input is refused and th
     CHECK(r.exitCode == 1);
     CHECK(r.err.find(c.message) != std::string::npos);
   }
-  CHECK(listing(f.dir.path / "data") == before);
+  CHECK(listing(f.root) == before);
   CHECK(nothingPartial(f.left.parent_path()));
 }
 
@@ -257,12 +246,12 @@ TEST_CASE("other commands check their options and outputs before any work too") 
       {"flow --left " + f.left.string() + " --out " + out + " --iters 0", "--iters: got '0', expected an integer in [1, 1000]"},
       {"synth --out " + out + " --frames 1", "--frames: got '1', expected an integer in [2, 100000]"},
       {"synth --out " + out + " --noise nan", "--noise: got 'nan', expected a finite number in [0, 100]"},
-      {"synth --out " + (f.dir.path / "data").string(), "--out " + (f.dir.path / "data").string() + ": exists and is not empty"},
-      {"eval --dataset synthetic --root " + (f.dir.path / "data").string() + " --method sgbm --json " + f.dir / "data",
-       "--json " + (f.dir.path / "data").string() + " is a directory, not a file"},
-      {"eval --dataset synthetic --root " + (f.dir.path / "data").string() + " --method sgbm --save-predictions " +
-           (f.dir.path / "data/seq0000").string(), "--save-predictions " + (f.dir.path / "data/seq0000").string() + " lies inside the input"},
-      {"eval --dataset synthetic --root " + (f.dir.path / "data").string() + " --method sgbm --frames-limit -1",
+      {"synth --out " + f.root.string(), "--out " + f.root.string() + ": exists and is not empty"},
+      {"eval --dataset synthetic --root " + f.root.string() + " --method sgbm --json " + f.root.string(),
+       "--json " + f.root.string() + " is a directory, not a file"},
+      {"eval --dataset synthetic --root " + f.root.string() + " --method sgbm --save-predictions " +
+           (f.root / "seq0000").string(), "--save-predictions " + (f.root / "seq0000").string() + " lies inside the input"},
+      {"eval --dataset synthetic --root " + f.root.string() + " --method sgbm --frames-limit -1",
        "--frames-limit: got '-1', expected an integer in [0, 1e+09]"},
       {"demo --out " + out + " --size 8x8", "--size 8x8: the demo needs frames of at least"},
   };
@@ -273,4 +262,20 @@ TEST_CASE("other commands check their options and outputs before any work too") 
     CHECK(r.err.find(c.message) != std::string::npos);
     CHECK_FALSE(fs::exists(out));
   }
+}
+
+TEST_CASE("eval on frames too small for the metrics' DIS flow names the dataset and the option, before any work") {
+  // A dataset whose second sequence is 8×16: the first one is not evaluated either.
+  Fixture f;
+  const test::RenderedDataset small(8, 16, 3);
+  fs::copy(small.root / "seq0000", f.root / "seq0001", fs::copy_options::recursive);
+  const std::string predictions = f.dir / "predictions";
+  const auto r = test::runBidacl("eval --dataset synthetic --root " + f.root.string() + " --method sgbm --save-predictions " +
+                                     predictions + " --quiet",
+                                 f.dir.path);
+  CHECK(r.exitCode == 1);
+  CHECK(r.err.find("synthetic sequence seq0001 has 16x8 frames, smaller than the 12x12 the metrics' DIS flow needs "
+                   "(TCM, and OPW/RTC with --metric-flow dis): use --metric-flow raft") != std::string::npos);
+  CHECK_FALSE(fs::exists(predictions));
+  CHECK(nothingPartial(f.dir.path));
 }

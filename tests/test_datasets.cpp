@@ -13,7 +13,6 @@
 #include "video/datasets/decode.h"
 #include "video/datasets/dataset.h"
 #include "video/datasets/synthetic.h"
-#include "video/synth/dataset_writer.h"
 
 using namespace bidacl;
 namespace fs = std::filesystem;
@@ -327,21 +326,13 @@ TEST_CASE("SouthKensington SV: stereo frames and the camera, no ground truth") {
 }
 
 TEST_CASE("the synthetic layout behind the Dataset interface reads what SyntheticSequence reads") {
-  test::TempDir dir;
-  synth::DatasetOptions o;
-  o.out = dir / "data";
-  o.sequences = 2;
-  o.scene.height = 24;
-  o.scene.width = 40;
-  o.scene.frames = 4;
-  o.threads = 2;
-  synth::writeDataset(o);
+  const test::RenderedDataset data(24, 40, 4, 2);
   datasets::DatasetOptions limit;
   limit.framesLimit = 3;
-  const auto ds = open("synthetic", o.out, limit);
+  const auto ds = open("synthetic", data.root.string(), limit);
   REQUIRE(ds->size() == 2);
   CHECK(ds->hasGroundTruthFlow());
-  const datasets::SyntheticSequence direct(dir / "data/seq0001");
+  const datasets::SyntheticSequence direct((data.root / "seq0001").string());
   const auto& s = ds->sequence(1);
   CHECK(s.name() == "seq0001");
   CHECK(s.frames() == 3);

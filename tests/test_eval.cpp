@@ -18,7 +18,6 @@
 #include "video/metrics/report.h"
 #include "video/pipeline/classic_pipeline.h"
 #include "video/pipeline/network_methods.h"
-#include "video/synth/dataset_writer.h"
 
 using namespace bidacl;
 namespace fs = std::filesystem;
@@ -29,19 +28,8 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 // Three sequences of five 48×96 frames, written once per process.
 const std::string& syntheticRoot() {
-  static test::TempDir dir;
-  static const std::string root = [] {
-    synth::DatasetOptions o;
-    o.out = dir / "data";
-    o.sequences = 3;
-    o.seed = 11;
-    o.scene.height = 48;
-    o.scene.width = 96;
-    o.scene.frames = 5;
-    o.threads = 2;
-    synth::writeDataset(o);
-    return o.out;
-  }();
+  static const test::RenderedDataset data(48, 96, 5, 3, 11);
+  static const std::string root = data.root.string();
   return root;
 }
 

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "tests/support.h"
+#include "video/synth/dataset_writer.h"
 
 namespace bidacl::test {
 
@@ -54,6 +55,21 @@ TempDir::TempDir() {
 TempDir::~TempDir() {
   std::error_code ec;
   std::filesystem::remove_all(path, ec);
+}
+
+RenderedDataset::RenderedDataset(int height, int width, int frames, int sequences, uint64_t seed) {
+  synth::DatasetOptions d;
+  d.out = dir / "data";
+  d.sequences = sequences;
+  d.seed = seed;
+  d.scene.height = height;
+  d.scene.width = width;
+  d.scene.frames = frames;
+  synth::writeDataset(d);
+  root = d.out;
+  left = root / "seq0000/left";
+  right = root / "seq0000/right";
+  disparity = root / "seq0000/disparity";
 }
 
 std::string errorOf(const std::function<void()>& f) {

@@ -10,12 +10,14 @@
 #include <fstream>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "net/checkpoint/checkpoint_weights.h"
 #include "net/checkpoint/state_dict.h"
 #include "tests/support.h"
 #include "video/datasets/dynamic_replica_annotations.h"
 #include "video/input/disparity_frames.h"
+#include "video/input/stereo_source.h"
 #include "video/io/disparity_file.h"
 #include "video/io/flo.h"
 #include "video/io/image.h"
@@ -118,6 +120,31 @@ TEST_CASE("a PNG whose header claims more pixels than deflate can pack in the fi
   CHECK(contains(test::errorOf([&] { io::readRgb(dir / "huge.png"); }), "huge.png: the PNG header says 65536x65536"));
   std::ofstream(dir / "j.png", std::ios::binary) << "\xff\xd8\xff not a png";
   CHECK(contains(test::errorOf([&] { io::readDisparityPng16(dir / "j.png"); }), "j.png: not a PNG file"));
+}
+
+TEST_CASE("a video whose header counts more frames than it decodes is refused naming the file and both counts") {
+  TempDir dir;
+  {
+    cv::VideoWriter w(dir / "sbs.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(96, 32));
+    REQUIRE(w.isOpened());
+    for (int i = 0; i < 8; ++i) w.write(cv::Mat(32, 96, CV_8UC3, cv::Scalar(30 * i, 255 - 30 * i, 7 * i)));
+  }
+  REQUIRE(input::openSideBySide(dir / "sbs.avi")->frameCount() == 8);
+  // The reproduction: a download cut short keeps the AVI header's 8 frames but loses the
+  // last frames and the index.
+  fs::copy_file(dir / "sbs.avi", dir / "cut.avi");
+  fs::resize_file(dir / "cut.avi", fs::file_size(dir / "sbs.avi") * 4 / 5);
+  const std::string e = test::errorOf([&] { input::openSideBySide(dir / "cut.avi"); });
+  const std::string claim = (dir / "cut.avi") + ": the header says 8 frames, the file decodes ";
+  REQUIRE(contains(e, claim));
+  const int decoded = std::stoi(e.substr(e.find(claim) + claim.size()));
+  CHECK(decoded >= 1);
+  CHECK(decoded < 8);
+  // Through the tool: refused before any output is written.
+  const auto r = test::runBidacl("run --sbs " + dir / "cut.avi" + " --out " + dir / "out" + " --method sgbm --quiet", dir.path);
+  CHECK(r.exitCode == 1);
+  CHECK(contains(r.err, claim + std::to_string(decoded) + " (a truncated or damaged video)"));
+  CHECK_FALSE(fs::exists(dir / "out"));
 }
 
 TEST_CASE("disparity maps: PFM ±inf and KITTI 0 are invalid pixels, NaN is refused naming file, frame and position") {

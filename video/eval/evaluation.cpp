@@ -142,6 +142,31 @@ void writePredictions(const std::string& dir, const ref::HostTensor& disparities
   out.commit();
 }
 
+namespace {
+
+// Every sequence of the shard against what the temporal metrics need, before any
+// weights load or any method runs: a long evaluation must not fail on its last sequence.
+void checkSequences(const datasets::Dataset& dataset, const EvalOptions& options) {
+  constexpr int kDisMinimum = 12;  // OpenCV's DIS needs this much for its coarsest level
+  for (int i = 0; i < dataset.size(); ++i) {
+    if (!options.shard.takes(i)) continue;
+    const datasets::Sequence& seq = dataset.sequence(i);
+    if (seq.frames() < 2)
+      throw std::runtime_error(seq.name() + ": " + std::to_string(seq.frames()) +
+                               " frame(s); the temporal metrics need at least 2");
+    if (options.flow == MetricFlow::Raft) continue;
+    const auto source = seq.stereo();
+    const int h = source->height(), w = source->width();
+    if (std::min(h, w) < kDisMinimum)
+      throw std::invalid_argument(dataset.name() + " sequence " + seq.name() + " has " + std::to_string(w) + "x" +
+                                  std::to_string(h) + " frames, smaller than the " + std::to_string(kDisMinimum) + "x" +
+                                  std::to_string(kDisMinimum) + " the metrics' DIS flow needs (TCM, and OPW/RTC with "
+                                  "--metric-flow dis): use --metric-flow raft");
+  }
+}
+
+}  // namespace
+
 EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options) {
   if (options.candidates.empty()) throw std::invalid_argument("nothing to evaluate: give --method or --predictions");
   const bool scored = dataset.hasGroundTruth();
@@ -156,6 +181,7 @@ EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options
       if (m == c.label) throw std::invalid_argument("'" + c.label + "' is given twice");
     report.setup.methods.push_back(c.label);
   }
+  if (scored) checkSequences(dataset, options);
   std::vector<std::vector<EvalRow>> byCandidate(options.candidates.size());
   std::unique_ptr<net::Raft> raft;
   std::optional<metrics::RaftFlowSource> byRaft;
@@ -166,17 +192,8 @@ EvalReport evaluate(const datasets::Dataset& dataset, const EvalOptions& options
   for (int i = 0; i < dataset.size(); ++i) {
     if (!options.shard.takes(i)) continue;
     const datasets::Sequence& seq = dataset.sequence(i);
-    if (scored && seq.frames() < 2)
-      throw std::runtime_error(seq.name() + ": " + std::to_string(seq.frames()) +
-                               " frame(s); the temporal metrics need at least 2");
     auto source = seq.stereo();
     const int h = source->height(), w = source->width();
-    constexpr int kDisMinimum = 12;  // OpenCV's DIS needs this much for its coarsest level
-    if (scored && !byRaft && std::min(h, w) < kDisMinimum)
-      throw std::invalid_argument(dataset.name() + " sequence " + seq.name() + " has " + std::to_string(w) + "x" +
-                                  std::to_string(h) + " frames, smaller than the " + std::to_string(kDisMinimum) + "x" +
-                                  std::to_string(kDisMinimum) + " the metrics' DIS flow needs (TCM, and OPW/RTC with "
-                                  "--metric-flow dis): use --metric-flow raft");
     const Truth truth = scored ? loadTruth(seq, *source) : Truth{};
     for (size_t c = 0; c < options.candidates.size(); ++c) {
       const Candidate& candidate = options.candidates[c];
