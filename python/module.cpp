@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <cstring>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 
@@ -21,6 +22,7 @@
 #include "video/metrics/raft_flow_source.h"
 #include "video/pipeline/flow_run.h"
 #include "video/pipeline/run_method.h"
+#include "video/pipeline/run_settings.h"
 #include "video/pipeline/stabilizer_run.h"
 
 namespace bidacl::python {
@@ -28,25 +30,27 @@ namespace {
 
 using Optional = std::optional<int>;
 
-// --iters, --window and the weight options as the command line's option tables check them
-// (video/cli/network_options.cpp), with the same messages; unset is the method's default.
-int itersSetting(const std::string& command, Optional iters) {
-  if (iters && (*iters < 1 || *iters > 1000))
-    throw std::invalid_argument(command + ": --iters: got '" + std::to_string(*iters) + "', expected an integer in [1, 1000]");
-  return iters.value_or(0);
+// --iters, --window and the weight options checked as the command line checks them
+// (video/pipeline/run_settings.h), its messages after the command's name; unset is the
+// method's default.
+void checkSetting(const std::string& command, const std::function<void()>& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(command + ": " + e.what());
+  }
 }
 
-int windowSetting(const std::string& command, Optional window) {
-  if (window && (*window < 0 || *window > 100000))
-    throw std::invalid_argument(command + ": --window: got '" + std::to_string(*window) +
-                                "', expected an integer in [0, 100000]");
-  return window.value_or(-1);
+int rangeSetting(const std::string& command, const pipeline::IntegerRange& range, Optional value, int unset) {
+  if (value) checkSetting(command, [&] { pipeline::checkRange(range, *value); });
+  return value.value_or(unset);
 }
 
 pipeline::WeightChoice weightChoice(const std::string& command, const std::optional<std::string>& file,
                                     bool deterministic, bool nonStrict, const char* option) {
-  if (file && deterministic) throw std::invalid_argument(command + ": " + option + " excludes --deterministic-weights");
-  return {file.value_or(""), deterministic, !nonStrict, option};
+  const pipeline::WeightChoice choice{file.value_or(""), deterministic, !nonStrict, option};
+  checkSetting(command, [&] { pipeline::checkWeightChoice(choice); });
+  return choice;
 }
 
 // A sink that copies each (C, H, W) frame into frame `index` of `out` as (H, W[, C]).
@@ -67,8 +71,8 @@ py::object run(const py::object& left, const py::object& right, const std::strin
   pipeline::checkMethod(method);
   s.network.weights = weightChoice("run", weights, deterministicWeights, nonStrict, "--weights");
   s.network.stabilizerWeights = weightChoice("run", stabilizerWeights, deterministicWeights, nonStrict, "--stabilizer-weights");
-  s.network.iters = itersSetting("run", iters);
-  s.network.window = windowSetting("run", window);
+  s.network.iters = rangeSetting("run", pipeline::kItersRange, iters, 0);
+  s.network.window = rangeSetting("run", pipeline::kWindowRange, window, -1);
   s.chunk = chunk;
   s.lookahead = lookahead;
   s.causal = causal;
@@ -133,7 +137,8 @@ py::array_t<float> stabilize(const py::object& left, const py::object& disparity
                                 {}};
   };
   callbacks.retrying = [&](const std::string& note) { relay.warn(note); };
-  const pipeline::StabilizeSettings settings{weightChoice("stabilize", weights, deterministicWeights, nonStrict, "--weights"), window};
+  const pipeline::StabilizeSettings settings{weightChoice("stabilize", weights, deterministicWeights, nonStrict, "--weights"),
+                                             rangeSetting("stabilize", pipeline::kStabilizeWindowRange, window, 0)};
   relay.call([&] {
     RuntimeLease lease(device, maxMemory);
     pipeline::runStabilizer(lease.runtime(), T, H, W, load, settings, callbacks);
@@ -149,7 +154,7 @@ py::tuple flow(const py::object& left, const std::string& method, const std::opt
   images.check();
   const int T = images.frames, H = images.height, W = images.width;
   const pipeline::FlowSettings settings{method, weightChoice("flow", weights, deterministicWeights, nonStrict, "--weights"),
-                                        itersSetting("flow", iters)};
+                                        rangeSetting("flow", pipeline::kItersRange, iters, 0)};
   const pipeline::FrameLoader load = [&](int f) { return pipeline::LoadedFrame{images.frame(f), {}, {}}; };
   auto ahead = resultArray(T - 1, H, W, 2), behind = resultArray(T - 1, H, W, 2);
   float* const a = ahead.mutable_data();

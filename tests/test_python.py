@@ -178,6 +178,10 @@ class Errors(unittest.TestCase):
                  ["--method", "raftstereo", "--iters", "0", "--deterministic-weights"]),
                 (dict(method="igevstereo", confidence=True, deterministic_weights=True),
                  ["--method", "igevstereo", "--confidence", "--deterministic-weights"]),
+                (dict(method="raftstereo", window=100001, deterministic_weights=True),
+                 ["--method", "raftstereo", "--window", "100001", "--deterministic-weights"]),
+                (dict(method="raftstereo", non_strict=True, deterministic_weights=True),
+                 ["--method", "raftstereo", "--non-strict", "--deterministic-weights"]),
             ]
             for kwargs, options in cases:
                 with self.subTest(options=options):
@@ -187,6 +191,12 @@ class Errors(unittest.TestCase):
                                          "--out", os.path.join(d, "o"), "--quiet", *options)
                     self.assertNotEqual(code, 0)
                     self.assertEqual(err.strip(), "bidacl run: error: " + str(raised.exception))
+            with self.assertRaises(ValueError) as raised:
+                bidacl.stabilize(left, np.ones((2, 32, 64), np.float32), window=2, deterministic_weights=True)
+            code, err = run_tool("stabilize", "--left", os.path.join(d, "l"), "--disparity", os.path.join(d, "l"),
+                                 "--out", os.path.join(d, "o"), "--window", "2", "--deterministic-weights", "--quiet")
+            self.assertNotEqual(code, 0)
+            self.assertEqual(err.strip(), "bidacl stabilize: error: " + str(raised.exception))
 
     def test_arrays(self):
         left, right = stereo_frames(2, 32, 64, disparity=4)

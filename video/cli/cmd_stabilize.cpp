@@ -9,6 +9,7 @@
 #include "video/input/disparity_frames.h"
 #include "video/io/frame_list.h"
 #include "video/io/image.h"
+#include "video/pipeline/run_settings.h"
 #include "video/pipeline/stabilizer_run.h"
 
 namespace bidacl::cli {
@@ -21,7 +22,8 @@ std::vector<Option> options() {
                               "PFM (float pixels; ±inf = invalid) or 16-bit KITTI PNG (disparity·256, 0 = invalid); "
                               "invalid pixels are filled", nonEmpty()},
       {"weights", true, "", "BiDAStabilizer checkpoint (.pth or .safetensors)", nonEmpty(), {}, {"deterministic-weights"}},
-      {"window", true, "50", "frames per window (the release's forward_batch kernel_size)", integer(3, 100000)},
+      {"window", true, "50", "frames per window (the release's forward_batch kernel_size)",
+       integer(pipeline::kStabilizeWindowRange.low, pipeline::kStabilizeWindowRange.high)},
       {"non-strict", false, "", "load a checkpoint that does not fit the network exactly, listing the problems", {}, {},
        {"deterministic-weights"}},
       {"deterministic-weights", false, "", "use the deterministic test weights instead of a checkpoint"},

@@ -9,7 +9,7 @@ namespace bidacl::cli {
 
 // The options of the network methods, shared by run, stabilize and flow.
 std::vector<Option> networkOptions();
-// Reads them. Throws naming the option for values out of range or options that exclude each other.
+// Reads them (the parser has refused values out of range and options that exclude each other).
 pipeline::NetworkSettings networkSettings(const Args& args);
 
 }  // namespace bidacl::cli
