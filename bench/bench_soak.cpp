@@ -5,6 +5,7 @@
 // Usage: bench_soak [HxW] [--frames-classic N] [--frames-network N] [--iters N]
 // Defaults: 128x256, sgbm+filter over 500 frames, raftstereo+stabilizer (deterministic
 // weights, 2 iterations) over 120 frames.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
@@ -53,23 +54,42 @@ double statusMegabytes(const char* field) {
   return -1;
 }
 
-// Samples the RSS every 50 frames delivered (in any order, from any thread).
+// Samples the RSS every 50 frames delivered (in any order, from any thread), and at the
+// end. Given a window, it also keeps the RSS once the first window's frames are out and
+// the highest RSS after that: a windowed run must stay within two windows' memory.
 class RssSampler {
  public:
+  explicit RssSampler(int window = 0) : window_(window), before_(statusMegabytes("VmRSS:")) {}
   void frameDone() {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (++frames_ % 50 == 0) samples_.push_back({frames_, statusMegabytes("VmRSS:")});
+    ++frames_;
+    const bool sampled = frames_ % 50 == 0, windowed = window_ > 0 && frames_ >= window_;
+    if (!sampled && !windowed) return;
+    const double mb = statusMegabytes("VmRSS:");
+    if (sampled) samples_.push_back({frames_, mb});
+    if (frames_ == window_) firstWindow_ = mb;
+    else if (windowed) peakAfter_ = std::max(peakAfter_, mb);
   }
   void print(const std::string& title) const {
     std::printf("%s\n  %8s %10s\n", title.c_str(), "frames", "RSS MB");
     for (const auto& [f, mb] : samples_) std::printf("  %8d %10.1f\n", f, mb);
-    std::printf("  peak RSS (VmHWM) %.1f MB\n\n", statusMegabytes("VmHWM:"));
+    std::printf("  at the end (%d frames) %.1f MB; peak RSS (VmHWM) %.1f MB\n", frames_, statusMegabytes("VmRSS:"),
+                statusMegabytes("VmHWM:"));
+    if (window_ > 0 && frames_ > window_)
+      std::printf("  before the run %.1f MB; after the first window (%d frames) %.1f MB; peak after it %.1f MB: "
+                  "%.3fx the first window's RSS, %.3fx its growth over the start\n",
+                  before_, window_, firstWindow_, peakAfter_, peakAfter_ / firstWindow_,
+                  (peakAfter_ - before_) / (firstWindow_ - before_));
+    std::printf("\n");
     std::fflush(stdout);
   }
 
  private:
   std::mutex mutex_;
+  const int window_;
+  const double before_;
   int frames_ = 0;
+  double firstWindow_ = 0, peakAfter_ = 0;
   std::vector<std::pair<int, double>> samples_;
 };
 
@@ -106,7 +126,7 @@ int main(int argc, char** argv) {
     settings.iters = iters;
     const auto built = method->build(rt, settings);
     LoopedSource source(rendered, networkFrames);
-    RssSampler rss;
+    RssSampler rss(method->defaultWindow);
     pipeline::NetworkRunOptions o;
     o.frames = [&](int, const ref::HostTensor&, const ref::HostTensor&) { rss.frameDone(); };
     const auto r = pipeline::runNetwork(rt, h, w, built->loader(source),
