@@ -114,7 +114,7 @@ TEST_CASE("every dtype round-trips with its values") {
   roundTrip(uint32_t(4000000000u), io::DType::UInt32, "<u4");
   roundTrip(int32_t(-100000), io::DType::Int32, "<i4");
   roundTrip(uint64_t(1) << 40, io::DType::UInt64, "<u8");
-  roundTrip(int64_t(-1) << 40, io::DType::Int64, "<i8");
+  roundTrip(-(int64_t(1) << 40), io::DType::Int64, "<i8");
   roundTrip(-1.25f, io::DType::Float32, "<f4");
   roundTrip(3.0e-300, io::DType::Float64, "<f8");
 
