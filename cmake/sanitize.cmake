@@ -13,8 +13,16 @@ if(BIDACL_SANITIZE)
   set(BIDACL_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_compile_options(${BIDACL_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
+  # verify_asan_link_order=0: under Oclgrind (which preloads its OpenCL runtime) and in
+  # Python (which preloads BIDACL_ASAN_PRELOAD) ASan's runtime is not first. A host not
+  # built with ASan preloads libstdc++ too, or ASan finds no __cxa_throw to intercept.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE cxx_runtime
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(BIDACL_ASAN_PRELOAD "${asan_runtime} ${cxx_runtime}")
   set(BIDACL_SANITIZE_ENV
-      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1"
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1:verify_asan_link_order=0"
       "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/cmake/sanitize.supp:print_suppressions=0:use_tls=0"
       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()

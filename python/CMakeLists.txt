@@ -27,4 +27,8 @@ if(BIDACL_TESTS)
   add_test(NAME test_python COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/test_python.py -v)
   set_tests_properties(test_python PROPERTIES TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BIDACL_TOOL=$<TARGET_FILE:bidacl>")
+  if(BIDACL_SANITIZE)
+    # CPython is not built with ASan: its runtime must be loaded before the module.
+    set_property(TEST test_python APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${BIDACL_ASAN_PRELOAD}" ${BIDACL_SANITIZE_ENV})
+  endif()
 endif()

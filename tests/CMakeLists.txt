@@ -45,6 +45,10 @@ if(BIDACL_OCLGRIND)
   add_test(NAME oclgrind_device_choice COMMAND ${BIDACL_OCLGRIND} $<TARGET_FILE:test_device_selection>)
   set_tests_properties(oclgrind_selftest oclgrind_data_races oclgrind_uninitialized oclgrind_device_choice
                        PROPERTIES TIMEOUT 900)
+  if(BIDACL_SANITIZE)
+    set_tests_properties(oclgrind_selftest oclgrind_data_races oclgrind_uninitialized oclgrind_device_choice
+                         PROPERTIES ENVIRONMENT "${BIDACL_SANITIZE_ENV}")
+  endif()
 else()
   # The suite must not pass by leaving the second implementation out.
   message(FATAL_ERROR "oclgrind not found: the tests run every kernel on it (tools/setup --test installs it)")
