@@ -75,8 +75,12 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
   const int C = l.xi.c, O = l.oi.c, tw = (l.oi.w + 3) / 4, th = (l.oi.h + 3) / 4, kt = g.kt;
   const Chunk chunk = chunkFor(C, O, kt, tw, th, l.oi.t);
   ocl::Runtime& rt = *q.runtime;
+  // One scratch size for every layer (V, then M, in it), so the pool serves each
+  // convolution with the buffer the previous one gave back.
   const int64_t most = int64_t{kPositions} * chunk.rows * tw;
-  const ocl::Tensor v(rt, {most * C * (chunk.frames + kt - 1)}), m(rt, {most * O * chunk.frames});
+  const int64_t vCount = most * C * (chunk.frames + kt - 1), mCount = most * O * chunk.frames;
+  const ocl::Tensor scratch = ocl::Tensor(rt, {1, std::max(kChunkFloats, vCount + mCount)});
+  const ocl::Tensor v = scratch.channels(0, vCount), m = scratch.channels(vCount, mCount);
   // The staged input row: every block of 16 tiles reads 68 columns from 4·(its first tile).
   const int segw = roundUp(std::max(4 * roundUp(tw, 16) + 4, l.xi.w + g.pw), 16);
   auto input = rt.kernel("conv_winograd", "winograd_input", options(Act::None, false) + " -DSEGW=" + std::to_string(segw));
