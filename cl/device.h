@@ -18,6 +18,7 @@ struct DeviceInfo {
   unsigned long long globalMemBytes = 0;
   unsigned long long maxAllocBytes = 0;
   unsigned long long localMemBytes = 0;
+  unsigned floatVectorWidth = 0;  // CL_DEVICE_NATIVE_VECTOR_WIDTH_FLOAT: 8 on AVX2, 16 on AVX-512
   bool fp16 = false;
   ::cl::Device device;
 };

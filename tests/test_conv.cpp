@@ -80,8 +80,13 @@ TEST_CASE("conv layers reject bad weights and shapes with the op's name") {
 TEST_CASE("the CPU planner picks the vectorised paths for the networks' layers") {
   using P = ops::ConvPlan::Path;
   const auto cpu = [](ops::ConvShape s) { return ops::choosePlan("CPU", s); };
-  CHECK(cpu(layer(48, 96, 3)).path == P::Direct);
-  CHECK(cpu(layer(48, 96, 3)).vw == 16);
+  // 3×3 stride 1 with ≥ 16 channels: Winograd, its products blocked by the vector width.
+  CHECK(cpu(layer(48, 96, 3)).path == P::Winograd);
+  CHECK(cpu(layer(48, 96, 3)).ob == 16);
+  CHECK(ops::choosePlan("CPU", layer(48, 96, 3), true, 8).ob == 6);
+  CHECK(cpu(layer(48, 8, 3)).path == P::Direct);
+  CHECK(ops::choosePlan("CPU", layer(48, 96, 3), false).path == P::Direct);
+  CHECK(ops::choosePlan("CPU", layer(48, 96, 3), false).vw == 16);
   CHECK(cpu(layer(64, 3, 7, 1, 2)).path == P::Direct);
   CHECK(cpu(layer(384, 1, 7, 384)).path == P::Depthwise);
   CHECK(cpu(layer(6, 2, 3, 2)).path == P::Generic);

@@ -135,7 +135,7 @@ ConvCore::ConvCore(ocl::Runtime& rt, std::string op, int outChannels, int inChan
   // A forced path (BIDACL_CONV_TUNE) other than Winograd keeps every layer off it.
   const TuneMode mode = tuneMode();
   const bool winograd = mode.kind != TuneMode::Kind::Path || mode.path == ConvPlan::Path::Winograd;
-  if (forced || rt.device().type != "GPU") fixed_ = forced ? *forced : choosePlan(rt.device().type, shape, winograd);
+  if (forced || rt.device().type != "GPU") fixed_ = forced ? *forced : choosePlan(rt.device().type, shape, winograd, static_cast<int>(rt.device().floatVectorWidth));
   if (fixed_) validate(*fixed_, g, outChannels, cin_, name);
 
   // Padded to the widest output channel block any plan reads unchecked.

@@ -40,7 +40,7 @@ std::string ConvPlan::describe() const {
          (prefetch ? " pf" + std::to_string(prefetch) : "");
 }
 
-ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool winograd) {
+ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool winograd, int vectorFloats) {
   const bool gpu = deviceType == "GPU";
   ConvPlan p;
   const bool depthwise = s.groups > 1 && s.groups == s.outChannels && s.inChannels == 1;
@@ -83,9 +83,11 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool wino
   p.path = ConvPlan::Path::Direct;
   p.obFast = true;
   if (winograd && winograd::eligible(s) && s.inChannels >= kWinogradChannels && s.outChannels >= kWinogradChannels) {
-    // Its products are 1×1 convolutions over one row of tiles.
+    // Its products are 1×1 convolutions over one row of tiles: 16 tiles × ob output
+    // channels of accumulators, half the register file: 16 vectors with AVX-512, 12 of
+    // AVX2's 16 (measured there: ob 6 is 20 % faster than 16, which spills).
     p.path = ConvPlan::Path::Winograd;
-    p.ob = std::min(16, pow2AtLeast(s.outChannels));
+    p.ob = vectorFloats >= 16 ? std::min(16, pow2AtLeast(s.outChannels)) : 6;
     p.rb = 1;
     return p;
   }

@@ -58,8 +58,10 @@ struct ConvShape {
 // row block is then fitted to each output height (fitRows). On a GPU this is the
 // direct plan; which plan a shape runs there is chosen per shape (gpuCandidates).
 // winograd: whether a CPU's 3×3 stride-1 layers may take the Winograd path (they do
-// where they have at least kWinogradChannels input and output channels).
-ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool winograd = true);
+// where they have at least kWinogradChannels input and output channels);
+// vectorFloats: the device's native float vector width, which sizes the register
+// block of the Winograd products.
+ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool winograd = true, int vectorFloats = 16);
 constexpr int kWinogradChannels = 16;
 
 // What a GPU-typed device can run a shape with, in order of preference when nothing is
