@@ -48,7 +48,7 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 // ---- FMA peak ------------------------------------------------------------------------
 
 #if defined(__x86_64__) || defined(__i386__)
-// 16 independent accumulator chains hide the FMA latency on every recent x86 core.
+// Independent accumulator chains hide the FMA latency on every recent x86 core.
 __attribute__((target("avx512f"))) double fmaLoop512(long iters) {
   __m512 acc[16];
   for (int i = 0; i < 16; ++i) acc[i] = _mm512_set1_ps(0.001f * i);
@@ -59,15 +59,20 @@ __attribute__((target("avx512f"))) double fmaLoop512(long iters) {
   for (int i = 1; i < 16; ++i) s = _mm512_add_ps(s, acc[i]);
   return _mm512_reduce_add_ps(s);
 }
+// AVX2 has 16 registers: 12 chains and the two constants fit (16 chains spill).
 __attribute__((target("avx2,fma"))) double fmaLoop256(long iters) {
-  __m256 acc[16];
-  for (int i = 0; i < 16; ++i) acc[i] = _mm256_set1_ps(0.001f * i);
+  __m256 acc[12];
+  for (int i = 0; i < 12; ++i) acc[i] = _mm256_set1_ps(0.001f * i);
   const __m256 m = _mm256_set1_ps(0.999999f), c = _mm256_set1_ps(1e-7f);
   for (long k = 0; k < iters; ++k)
-    for (int i = 0; i < 16; ++i) acc[i] = _mm256_fmadd_ps(acc[i], m, c);
+    for (int i = 0; i < 12; ++i) acc[i] = _mm256_fmadd_ps(acc[i], m, c);
+  // Every chain feeds the result: returning one let the compiler drop the others, and
+  // that single latency-bound chain, counted 16 times, overstated the peak by 1.6×.
+  __m256 s = acc[0];
+  for (int i = 1; i < 12; ++i) s = _mm256_add_ps(s, acc[i]);
   float out[8];
-  _mm256_storeu_ps(out, acc[0]);
-  return out[0];
+  _mm256_storeu_ps(out, s);
+  return out[0] + out[7];
 }
 #endif
 
@@ -90,7 +95,7 @@ Peak nativePeak(unsigned threads) {
   if (!avx512 && !avx2) return p;
   const int lanes = avx512 ? 16 : 8;
   const long iters = 20'000'000;
-  const double perThread = 2.0 * 16 * lanes * iters * 1e-9;
+  const double perThread = 2.0 * (avx512 ? 16 : 12) * lanes * iters * 1e-9;
   for (int rep = 0; rep < 3; ++rep) {
     std::vector<std::thread> pool;
     std::vector<double> sink(threads), cpu(threads);
@@ -114,21 +119,28 @@ Peak nativePeak(unsigned threads) {
   return p;
 }
 
-// The same through OpenCL: a register-only FMA kernel built from source.
+// The same through OpenCL: a register-only FMA kernel built from source, 12 chains of
+// the device's native float vector (with the two constants, 14 of AVX2's 16 registers;
+// more chains spill there and halve the rate).
 double openclPeak(ocl::Runtime& rt) {
   const char* src = R"CL(
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
+typedef CAT(float, VW) vec;
 __kernel void fma_peak(__global float* out, int iters) {
-  float16 a0 = (float16)(get_global_id(0) * 1e-9f), a1 = a0 + 1e-3f, a2 = a0 + 2e-3f, a3 = a0 + 3e-3f,
-          a4 = a0 + 4e-3f, a5 = a0 + 5e-3f, a6 = a0 + 6e-3f, a7 = a0 + 7e-3f;
-  const float16 m = (float16)(0.999999f), c = (float16)(1e-7f);
+  vec a[12];
+  for (int i = 0; i < 12; ++i) a[i] = (vec)(get_global_id(0) * 1e-9f + i * 1e-3f);
+  const vec m = (vec)(0.999999f), c = (vec)(1e-7f);
   for (int k = 0; k < iters; ++k) {
-    a0 = fma(a0, m, c); a1 = fma(a1, m, c); a2 = fma(a2, m, c); a3 = fma(a3, m, c);
-    a4 = fma(a4, m, c); a5 = fma(a5, m, c); a6 = fma(a6, m, c); a7 = fma(a7, m, c);
+#pragma unroll
+    for (int i = 0; i < 12; ++i) a[i] = fma(a[i], m, c);
   }
-  float16 s = a0 + a1 + a2 + a3 + a4 + a5 + a6 + a7;
-  out[get_global_id(0)] = s.s0 + s.s5 + s.sa + s.sf;
+  vec s = a[0];
+  for (int i = 1; i < 12; ++i) s += a[i];
+  out[get_global_id(0)] = s.s0 + s.s1 + s.s2 + s.s3;
 })CL";
-  ::cl::Program p = rt.programs().build("fma_peak", src, "-cl-std=CL1.2");
+  const int vw = std::max(4u, std::min(16u, rt.device().floatVectorWidth));
+  ::cl::Program p = rt.programs().build("fma_peak", src, "-cl-std=CL1.2 -DVW=" + std::to_string(vw));
   ::cl::Kernel k(p, "fma_peak");
   const size_t items = 256 * rt.device().computeUnits;
   ::cl::Buffer out(rt.context(), CL_MEM_READ_WRITE, items * sizeof(float));
@@ -140,7 +152,7 @@ __kernel void fma_peak(__global float* out, int iters) {
     const auto t0 = Clock::now();
     q.enqueueNDRangeKernel(k, ::cl::NullRange, ::cl::NDRange(items), ::cl::NDRange(4));
     q.finish();
-    best = std::max(best, 2.0 * 8 * 16 * iters * items / seconds(t0, Clock::now()) * 1e-9);
+    best = std::max(best, 2.0 * 12 * vw * iters * items / seconds(t0, Clock::now()) * 1e-9);
   }
   return best;
 }
@@ -522,7 +534,7 @@ int main(int argc, char** argv) try {
   std::printf("load average before: %.2f\n", loadBefore);
   const Peak native = nativePeak(o.threads);
   const double viaCl = openclPeak(rt);
-  std::printf("FP32 FMA peak: %.0f GFLOP/s by wall time, %.0f by CPU time (%s); %.0f GFLOP/s (OpenCL float16 FMA "
+  std::printf("FP32 FMA peak: %.0f GFLOP/s by wall time, %.0f by CPU time (%s); %.0f GFLOP/s (OpenCL FMA "
               "kernel, wall time)\n",
               native.wall, native.cpu, native.what.c_str(), viaCl);
   const double triadHost = hostTriad(o.threads), triadCl = openclTriad(rt);
