@@ -17,8 +17,6 @@
 // OB_FAST: dimension 0 of the grid runs over output channel blocks (work-items that
 // follow each other read the same input), else over pixel blocks. PREFETCH: prefetch
 // that many floats past each row segment read (clang's __builtin_prefetch).
-// WEIGHT_ITEMS: each item n has weights of its own, packed as above, item after item
-// (the Winograd path's 36 matrix products, kernels/conv_winograd.cl).
 
 #ifndef VW
 #define VW 16
@@ -55,9 +53,6 @@
 #endif
 #ifndef OB_FAST
 #define OB_FAST 1
-#endif
-#ifndef WEIGHT_ITEMS
-#define WEIGHT_ITEMS 0
 #endif
 
 #define CAT_(a, b) a##b
@@ -259,7 +254,7 @@ __kernel void conv_direct(CTENSOR(x), conv_images xi, CTENSOR(w), CTENSOR(bias),
     for (int j = 0; j < RB; ++j) acc[j][o] = (vec)(b);
   }
   const __global float* xn = PTR(x) + n * in_ns + (DEPTHWISE ? ob * in_cs : 0);
-  const __global float* wp = PTR(w) + ((WEIGHT_ITEMS ? n * nob : 0) + ob) * (CIN * KT * KH * KW * OB);
+  const __global float* wp = PTR(w) + ob * (CIN * KT * KH * KW * OB);
   const int xi0 = x0 * SW - pw, yi0 = y0 * SH - ph;
   const bool columnsIn = xi0 >= 0 && xi0 + SEG <= W;
   const bool rowsIn = yi0 >= 0 && yi0 + ROWS_IN <= H && t * ST - pt >= 0 && t * ST - pt + KT <= T;

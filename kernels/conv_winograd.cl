@@ -3,20 +3,24 @@
 // points 0, ±1, ±2 and ∞. A 3×3 stride-1 convolution of a 6×6 input patch d to its
 // 4×4 outputs is Y = Aᵀ[(G g Gᵀ) ⊙ (Bᵀ d B)]A: 36 multiplications instead of 144. Summed
 // over input channels, the 36 element-wise products become 36 independent matrix
-// products over (output channel × input channel), which conv_direct runs as 1×1
-// convolutions with a weight matrix per item (WEIGHT_ITEMS in conv.cl). The host
+// products over (output channel × input channel): panel_products of
+// kernels/conv_panels.cl, whose panels the input transform writes. The host
 // transforms the weights (G g Gᵀ) once, at load (net/ops/conv_winograd.cpp).
 //
 // A 3×3×KT kernel (KT > 1) sums KT such 2-D convolutions of neighbouring frames, so
 // its products are KT-tap convolutions over the frames of the transformed values.
 //
 // Tiles: each output image (frame) of oi is cut into 4×4 tiles, th = ⌈oi.h/4⌉ rows of
-// tw = ⌈oi.w/4⌉. A launch handles a chunk of item n: frames f0 … f0+nf−1 (input frames
-// for the input transform, zeros outside the input; output frames for the output one)
-// and in each of them the tile rows ty0 … ty0+nty−1. Its work-item r takes frame
-// f0 + r / nty, tile row ty0 + r % nty, and its values live at
-// v[(ξ·C + c)·nrows·tw + r·tw + tx] (or m[(ξ·O + o)·…]) for the 36 positions ξ of the
-// 6×6 transform, nrows = nf·nty.
+// tw = ⌈oi.w/4⌉, and each row into nblk = ⌈tw/16⌉ blocks of 16 tiles (the vector lanes
+// of every stage; lanes past the row's end carry values nobody reads). A launch handles
+// a chunk of item n: frames f0 … f0+nf−1 (input frames for the input transform, zeros
+// outside the input; output frames for the output one) and in each of them the tile
+// rows ty0 … ty0+nty−1. Its row r is frame f0 + r / nty, tile row ty0 + r % nty, of
+// nrows = nf·nty rows. For the 36 positions ξ of the 6×6 transform,
+//   v[(((ξ·nrows + r)·nblk + blk)·C + c)·16 + lane]  (a block's channels contiguous:
+//     the products read each block's C×16 panel as one stream), and
+//   m[((ξ·O + o)·nrows + r)·nblk·16 + blk·16 + lane]  (a row's tiles contiguous, for
+//     the output transform's loads).
 
 // Bᵀ·u for one column (or row) u of six values.
 #define B_T(u, r)                                   \
@@ -85,7 +89,7 @@ inline void stage_row(float seg[SEGW], const __global float* xc, int y, conv_ima
 // with their zero padding, then 16 tiles at a time as vector lanes.
 __kernel void winograd_input(CTENSOR(x), conv_images xi, conv_images oi, conv_geometry g, TENSOR(v), int n, int f0,
                              int ty0, int nty, int nrows) {
-  const int r = get_global_id(0), c = get_global_id(1);
+  const int c = get_global_id(0), r = get_global_id(1);
   if (r >= nrows) return;
   const int tw = (oi.w + 3) / 4, t = f0 + r / nty, ty = ty0 + r % nty;
   const bool frameIn = t >= 0 && t < xi.t;
@@ -93,8 +97,8 @@ __kernel void winograd_input(CTENSOR(x), conv_images xi, conv_images oi, conv_ge
   float seg[6][SEGW];
 #pragma unroll
   for (int i = 0; i < 6; ++i) stage_row(seg[i], xc, frameIn ? ty * 4 - g.ph + i : -1, xi, g.pw);
-  const int pc = nrows * tw, xiStride = xi.c * pc;
-  __global float* vr = PTR(v) + c * pc + r * tw;
+  const int nblk = (tw + 15) / 16, panel = xi.c * 16, xiStride = nrows * nblk * panel;
+  __global float* vr = PTR(v) + r * nblk * panel + c * 16;
   for (int b = 0; b < tw; b += 16) {
     float16 d[6][6];  // d[i][k]: row i, column k of 16 tiles
 #pragma unroll
@@ -109,22 +113,12 @@ __kernel void winograd_input(CTENSOR(x), conv_images xi, conv_images oi, conv_ge
 #pragma unroll
       for (int i = 0; i < 6; ++i) bd[i][k] = w[i];
     }
-    const int count = min(16, tw - b);
 #pragma unroll
     for (int i = 0; i < 6; ++i) {  // (Bᵀ·d)·B, row by row
       float16 w[6];
       B_T(bd[i], w);
 #pragma unroll
-      for (int k = 0; k < 6; ++k) {
-        __global float* dst = vr + (i * 6 + k) * xiStride + b;
-        if (count == 16) {
-          vstore16(w[k], 0, dst);
-        } else {
-          lanes16 l;
-          l.v = w[k];
-          for (int e = 0; e < count; ++e) dst[e] = l.s[e];
-        }
-      }
+      for (int k = 0; k < 6; ++k) vstore16(w[k], 0, vr + (i * 6 + k) * xiStride + (b / 16) * panel);
     }
   }
 }
@@ -154,8 +148,8 @@ __kernel void winograd_output(CTENSOR(m), conv_images oi, CTENSOR(bias), TENSOR(
   const int r = get_global_id(0), o = get_global_id(1);
   if (r >= nrows) return;
   const int tw = (oi.w + 3) / 4, t = f0 + r / nty, ty = ty0 + r % nty;
-  const int pc = nrows * tw, xiStride = oi.c * pc;
-  const __global float* mr = PTR(m) + o * pc + r * tw;
+  const int nblk = (tw + 15) / 16, pc = nrows * nblk * 16, xiStride = oi.c * pc;
+  const __global float* mr = PTR(m) + o * pc + r * nblk * 16;
   const float b = PTR(bias)[o];
   const int plane = o * oi.cs + t * oi.ts;
   __global float* op = PTR(out) + n * oi.ns + plane;
@@ -163,23 +157,12 @@ __kernel void winograd_output(CTENSOR(m), conv_images oi, CTENSOR(bias), TENSOR(
   const __global float* rp = PTR(res) + n * res_ns + plane;
 #endif
   for (int blk = 0; blk < tw; blk += 16) {
-    const int count = min(16, tw - blk);
     float16 am[4][6];  // Aᵀ·m, column by column
 #pragma unroll
     for (int k = 0; k < 6; ++k) {
       float16 u[6], w[4];
 #pragma unroll
-      for (int i = 0; i < 6; ++i) {
-        const __global float* src = mr + (i * 6 + k) * xiStride + blk;
-        if (count == 16) {
-          u[i] = vload16(0, src);
-        } else {
-          lanes16 l;
-          l.v = (float16)(0.0f);
-          for (int e = 0; e < count; ++e) l.s[e] = src[e];
-          u[i] = l.v;
-        }
-      }
+      for (int i = 0; i < 6; ++i) u[i] = vload16(0, mr + (i * 6 + k) * xiStride + blk);
       A_T(u, w);
 #pragma unroll
       for (int i = 0; i < 4; ++i) am[i][k] = w[i];

@@ -83,10 +83,23 @@ TEST_CASE("the CPU planner picks the vectorised paths for the networks' layers")
   // 3×3 stride 1 with ≥ 16 channels: Winograd, its products blocked by the vector width.
   CHECK(cpu(layer(48, 96, 3)).path == P::Winograd);
   CHECK(cpu(layer(48, 96, 3)).ob == 16);
-  CHECK(ops::choosePlan("CPU", layer(48, 96, 3), true, 8).ob == 6);
+  CHECK(ops::choosePlan("CPU", layer(48, 96, 3), {true, true, 8}).ob == 6);
   CHECK(cpu(layer(48, 8, 3)).path == P::Direct);
-  CHECK(ops::choosePlan("CPU", layer(48, 96, 3), false).path == P::Direct);
-  CHECK(ops::choosePlan("CPU", layer(48, 96, 3), false).vw == 16);
+  CHECK(ops::choosePlan("CPU", layer(48, 96, 3), {false, false}).path == P::Direct);
+  CHECK(ops::choosePlan("CPU", layer(48, 96, 3), {false, false}).vw == 16);
+  // One kernel row or column (1×1, 1×5, 5×1), stride 1, ≥ 16 channels: im2col and the
+  // panel products where that was measured (AVX2), the direct kernel elsewhere.
+  const auto avx2 = [](ops::ConvShape s) { return ops::choosePlan("CPU", s, {true, true, 8}); };
+  ops::ConvShape row = layer(128, 384, 1);
+  row.kw = 5;
+  CHECK(avx2(row).path == P::Gemm);
+  CHECK(avx2(row).ob == 6);
+  CHECK(avx2(layer(256, 324, 1)).path == P::Gemm);
+  CHECK(cpu(row).path == P::Direct);
+  CHECK(ops::choosePlan("CPU", row, {true, false, 8}).path == P::Direct);
+  CHECK(avx2(layer(128, 384, 1, 1, 2)).path == P::Direct);
+  CHECK(avx2(layer(8, 384, 1)).path == P::Direct);
+  CHECK(avx2(layer(48, 96, 3)).path == P::Winograd);
   CHECK(cpu(layer(64, 3, 7, 1, 2)).path == P::Direct);
   CHECK(cpu(layer(384, 1, 7, 384)).path == P::Depthwise);
   CHECK(cpu(layer(6, 2, 3, 2)).path == P::Generic);

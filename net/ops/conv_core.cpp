@@ -2,6 +2,7 @@
 
 #include <cstddef>
 
+#include "net/ops/conv_gemm.h"
 #include "net/ops/conv_tuner.h"
 #include "net/ops/conv_winograd.h"
 #include "net/ops/shape_check.h"
@@ -49,7 +50,8 @@ std::string options(const ConvPlan& p, const ConvGeometry& g, Act act, bool resi
              " -DTK=" + std::to_string(kTiledDepth);
     case ConvPlan::Path::Direct:
     case ConvPlan::Path::Depthwise:
-    case ConvPlan::Path::Winograd: break;
+    case ConvPlan::Path::Winograd:
+    case ConvPlan::Path::Gemm: break;
   }
   return s + " -DVW=" + std::to_string(p.vw) + " -DOB=" + std::to_string(p.ob) + " -DRB=" + std::to_string(p.rb) +
          sizes(g) + " -DDEPTHWISE=" + (p.path == ConvPlan::Path::Depthwise ? "1" : "0") +
@@ -64,10 +66,10 @@ int pow2AtLeast(int64_t v) {
   return p;
 }
 
-// The weight layout a plan reads, as a key: the direct path's output channel block,
-// the Winograd path's as a negative number, 0 for PyTorch's layout.
+// The weight layout a plan reads, as a key: the direct (and Gemm) path's output channel
+// block, the Winograd path's as a negative number, 0 for PyTorch's layout.
 int packing(const ConvPlan& p) {
-  if (p.path == ConvPlan::Path::Direct) return p.ob;
+  if (p.path == ConvPlan::Path::Direct || p.path == ConvPlan::Path::Gemm) return p.ob;
   return p.path == ConvPlan::Path::Winograd ? -p.ob : 0;
 }
 
@@ -90,6 +92,11 @@ void validate(const ConvPlan& p, const ConvGeometry& g, int outChannels, int cin
       require(winograd::eligible({outChannels, cin, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw}), name,
               "the Winograd path takes ungrouped 3×3 convolutions of stride 1");
       require(p.vw >= 1 && p.ob >= 1, name, "empty block in plan");
+      break;
+    case ConvPlan::Path::Gemm:
+      require(gemm::eligible({outChannels, cin, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw}), name,
+              "the gemm path takes ungrouped stride-1 convolutions of one kernel row or column");
+      require(p.ob >= 1, name, "empty block in plan");
       break;
     case ConvPlan::Path::Depthwise:
       require(depthwise && p.ob == 1, name, "the depthwise path needs groups = in = out channels and ob 1");
@@ -132,17 +139,18 @@ ConvCore::ConvCore(ocl::Runtime& rt, std::string op, int outChannels, int inChan
           "bias has " + std::to_string(bias.size()) + " values for " + std::to_string(outChannels) + " channels");
 
   const ConvShape shape{outChannels, cin_, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw};
-  // A forced path (BIDACL_CONV_TUNE) other than Winograd keeps every layer off it.
+  // A forced path (BIDACL_CONV_TUNE) keeps every layer off the CPU paths but that one.
   const TuneMode mode = tuneMode();
-  const bool winograd = mode.kind != TuneMode::Kind::Path || mode.path == ConvPlan::Path::Winograd;
-  if (forced || rt.device().type != "GPU") fixed_ = forced ? *forced : choosePlan(rt.device().type, shape, winograd, static_cast<int>(rt.device().floatVectorWidth));
+  const bool anyPath = mode.kind != TuneMode::Kind::Path;
+  const CpuPaths paths{anyPath || mode.path == ConvPlan::Path::Winograd, anyPath || mode.path == ConvPlan::Path::Gemm,
+                       static_cast<int>(rt.device().floatVectorWidth)};
+  if (forced || rt.device().type != "GPU") fixed_ = forced ? *forced : choosePlan(rt.device().type, shape, paths);
   if (fixed_) validate(*fixed_, g, outChannels, cin_, name);
 
   // Padded to the widest output channel block any plan reads unchecked.
   std::vector<float> b(ceilDiv(outChannels, 64) * 64, 0.f);
   std::copy(bias.begin(), bias.end(), b.begin());
   bias_ = upload(rt, b);
-  if (fixed_ && fixed_->path == ConvPlan::Path::Winograd) zeros_ = upload(rt, std::vector<float>(b.size(), 0.f));
   if (!fixed_) {
     weights_->host = weight;
     return;
@@ -232,7 +240,8 @@ double ConvCore::time(const ConvPlan& p, const ConvImages& xi, const ConvImages&
                       ocl::Range(wx, wy, 1), wait, x, xi, w, bias_, out, oi, r, resNs, g_);
     }
     case ConvPlan::Path::Winograd:
-      return winograd::run(q, p, g_, act, {x, xi, w, bias_, zeros_, out, oi, res, resNs}, wait);
+      return winograd::run(q, p, g_, act, {x, xi, w, bias_, out, oi, res, resNs}, wait);
+    case ConvPlan::Path::Gemm: return gemm::run(q, p, g_, act, {x, xi, w, bias_, out, oi, res, resNs}, wait);
     case ConvPlan::Path::Direct:
     case ConvPlan::Path::Depthwise: break;
   }

@@ -31,6 +31,20 @@ struct ConvGeometry {
   cl_int groups = 1;
 };
 
+// One launch of a layer as its CPU paths (Winograd, im2col) see it: the input, the
+// packed weights, the padded bias and the output as folded images, and the optional
+// residual with its item stride.
+struct ConvLaunch {
+  const ocl::Tensor& x;
+  const ConvImages& xi;
+  const ocl::Tensor& weights;
+  const ocl::Tensor& bias;
+  const ocl::Tensor& out;
+  const ConvImages& oi;
+  const ocl::Tensor* res;
+  int resNs;
+};
+
 // The device half of a convolution layer: weights packed for its plan, the bias, and
 // the launch over folded images. On a CPU (or with a forced plan) the plan is fixed per
 // layer; on a GPU-typed device it is chosen per shape class (conv_tuner.h), and the
@@ -68,7 +82,6 @@ class ConvCore {
   ConvGeometry g_;
   std::optional<ConvPlan> fixed_;  // the layer's one plan, or none: chosen per shape
   ocl::Tensor bias_;
-  ocl::Tensor zeros_;  // the Winograd path's bias of its products
   // The packings made so far, by the direct path's ob (0: PyTorch's layout), and the
   // PyTorch-layout weights they are made from (kept only where plans follow shapes).
   // Shared by copies of the layer.

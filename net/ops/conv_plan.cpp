@@ -1,5 +1,6 @@
 #include "net/ops/conv_plan.h"
 
+#include "net/ops/conv_gemm.h"
 #include "net/ops/conv_winograd.h"
 
 #include <algorithm>
@@ -26,6 +27,7 @@ const char* pathName(ConvPlan::Path p) {
     case ConvPlan::Path::Generic: return "generic";
     case ConvPlan::Path::Tiled: return "tiled";
     case ConvPlan::Path::Winograd: return "winograd";
+    case ConvPlan::Path::Gemm: return "gemm";
   }
   return "?";
 }
@@ -35,12 +37,13 @@ std::string ConvPlan::describe() const {
     return "tiled m" + std::to_string(tile.m) + " n" + std::to_string(tile.n) + " r" + std::to_string(tile.rm) + "x" +
            std::to_string(tile.rn);
   if (path == Path::Generic) return std::string(pathName(path)) + " l" + std::to_string(local);
+  if (path == Path::Gemm) return std::string(pathName(path)) + " ob" + std::to_string(ob);
   return std::string(pathName(path)) + " vw" + std::to_string(vw) + " ob" + std::to_string(ob) + " rb" +
          std::to_string(rb) + " l" + std::to_string(local) + (obFast ? " obfast" : "") +
          (prefetch ? " pf" + std::to_string(prefetch) : "");
 }
 
-ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool winograd, int vectorFloats) {
+ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, CpuPaths paths) {
   const bool gpu = deviceType == "GPU";
   ConvPlan p;
   const bool depthwise = s.groups > 1 && s.groups == s.outChannels && s.inChannels == 1;
@@ -82,18 +85,39 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool wino
   }
   p.path = ConvPlan::Path::Direct;
   p.obFast = true;
-  if (winograd && winograd::eligible(s) && s.inChannels >= kWinogradChannels && s.outChannels >= kWinogradChannels) {
-    // Its products are 1×1 convolutions over one row of tiles: 16 tiles × ob output
-    // channels of accumulators, half the register file: 16 vectors with AVX-512, 12 of
-    // AVX2's 16 (measured there: ob 6 is 20 % faster than 16, which spills).
+  const bool wide = s.inChannels >= kWinogradChannels && s.outChannels >= kWinogradChannels;
+  // The products' register block: 16 tiles × ob output channels of accumulators, half
+  // the register file: 16 vectors with AVX-512, 12 of AVX2's 16 (measured there: ob 6
+  // is 20 % faster than 16, which spills).
+  const int productBlock = paths.vectorFloats >= 16 ? std::min(16, pow2AtLeast(s.outChannels)) : 6;
+  if (paths.winograd && wide && winograd::eligible(s)) {
     p.path = ConvPlan::Path::Winograd;
-    p.ob = vectorFloats >= 16 ? std::min(16, pow2AtLeast(s.outChannels)) : 6;
+    p.ob = productBlock;
     p.rb = 1;
     return p;
   }
+  // Measured on AVX2 only (1×5, 5×1, 1×1 and 1×15 layers of 128–384 channels:
+  // 1.2–1.9× the direct kernel); AVX-512 keeps the direct plans measured there.
+  if (paths.gemm && wide && gemm::eligible(s) && paths.vectorFloats < 16) {
+    p.path = ConvPlan::Path::Gemm;
+    p.ob = productBlock;
+    p.rb = 1;
+    return p;
+  }
+  // Accumulators of 16 floats: 16 with AVX-512's 32 registers; 6 (12 registers) of
+  // AVX2's 16, where 16 spill (measured on 1×5, 5×1, 1×1 layers of 256–384 channels:
+  // ob 6 runs 1.2–1.7× ob 16). A kernel row (1×k) reads k overlapping vectors per
+  // row: there 8 pixels × 12 channels measured 1.2× 16 × 6.
   // 3-D kernels sum each input channel's taps apart (SUM_BLOCKS in kernels/conv.cl): the
   // partial sums double the accumulators, so half the block keeps them in registers.
-  const int accumulators = s.kt > 1 ? 8 : 16;
+  const bool avx2 = paths.vectorFloats < 16;
+  if (avx2 && s.kh == 1 && s.kw > 1 && s.kt == 1 && s.outChannels >= 12) {
+    p.vw = 8;
+    p.prefetch = 3 * p.vw * s.sw;
+    p.ob = 12;
+    return p;
+  }
+  const int accumulators = (avx2 ? 6 : 16) / (s.kt > 1 ? 2 : 1);
   p.ob = std::min(accumulators, pow2AtLeast(s.outChannels));
   p.rb = std::max(1, accumulators / p.ob);
   return p;
@@ -141,7 +165,7 @@ std::optional<ConvPlan> parsePlan(const std::string& line) {
   ConvPlan p;
   in >> path >> p.vw >> p.ob >> p.rb >> p.local >> obFast >> p.prefetch >> p.tile.m >> p.tile.n >> p.tile.rm >>
       p.tile.rn;
-  if (!in || path < 0 || path > static_cast<int>(ConvPlan::Path::Winograd)) return std::nullopt;
+  if (!in || path < 0 || path > static_cast<int>(ConvPlan::Path::Gemm)) return std::nullopt;
   p.path = static_cast<ConvPlan::Path>(path);
   p.obFast = obFast != 0;
   return p;

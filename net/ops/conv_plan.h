@@ -19,8 +19,9 @@ namespace bidacl::ops {
 // Tiled (kernels/conv_tiled.cl, for GPUs): a work-group computes tile.m output pixels ×
 // tile.n output channels, each work-item tile.rm × tile.rn of them (the other fields
 // go unused).
-// Winograd (kernels/conv_winograd.cl, 3×3 stride-1 layers on a CPU): vw, ob and
-// prefetch block its matrix products, which conv_direct runs.
+// Winograd (kernels/conv_winograd.cl, 3×3 stride-1 layers on a CPU) and Gemm (im2col,
+// net/ops/conv_gemm.h): ob blocks their matrix products (kernels/conv_panels.cl); the
+// other fields go unused.
 struct ConvTile {
   int m = 64, n = 64, rm = 4, rn = 4;
   int workGroup() const { return (m / rm) * (n / rn); }
@@ -28,7 +29,7 @@ struct ConvTile {
 };
 
 struct ConvPlan {
-  enum class Path { Direct, Depthwise, Generic, Tiled, Winograd };
+  enum class Path { Direct, Depthwise, Generic, Tiled, Winograd, Gemm };
   Path path = Path::Direct;
   int vw = 16, ob = 16, rb = 1, local = 1;
   bool obFast = true;
@@ -57,11 +58,15 @@ struct ConvShape {
 // output channel block fixes the weight packing, so it is chosen once per layer; the
 // row block is then fitted to each output height (fitRows). On a GPU this is the
 // direct plan; which plan a shape runs there is chosen per shape (gpuCandidates).
-// winograd: whether a CPU's 3×3 stride-1 layers may take the Winograd path (they do
-// where they have at least kWinogradChannels input and output channels);
-// vectorFloats: the device's native float vector width, which sizes the register
-// block of the Winograd products.
-ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, bool winograd = true, int vectorFloats = 16);
+// paths: which of a CPU's own paths a layer may take (both, unless a path is forced),
+// and the device's native float vector width, which sizes their register blocks.
+// Winograd takes 3×3 stride-1 layers, Gemm those of one kernel row or column, both with
+// at least kWinogradChannels input and output channels.
+struct CpuPaths {
+  bool winograd = true, gemm = true;
+  int vectorFloats = 16;
+};
+ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, CpuPaths paths = {});
 constexpr int kWinogradChannels = 16;
 
 // What a GPU-typed device can run a shape with, in order of preference when nothing is

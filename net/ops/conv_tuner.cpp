@@ -119,14 +119,14 @@ TuneMode tuneMode() {
     return m;
   }
   for (auto p : {ConvPlan::Path::Direct, ConvPlan::Path::Depthwise, ConvPlan::Path::Generic, ConvPlan::Path::Tiled,
-                 ConvPlan::Path::Winograd})
+                 ConvPlan::Path::Winograd, ConvPlan::Path::Gemm})
     if (v == pathName(p)) {
       m.kind = TuneMode::Kind::Path;
       m.path = p;
       return m;
     }
   throw std::invalid_argument("BIDACL_CONV_TUNE='" + v +
-                              "': expected measure, off, direct, depthwise, generic, tiled or winograd");
+                              "': expected measure, off, direct, depthwise, generic, tiled, winograd or gemm");
 }
 
 std::string tuneCachePath() {

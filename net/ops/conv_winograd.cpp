@@ -1,5 +1,7 @@
 #include "net/ops/conv_winograd.h"
 
+#include "net/ops/conv_panels.h"
+
 #include <algorithm>
 #include <array>
 
@@ -13,18 +15,10 @@ constexpr std::array<std::array<double, 3>, 6> kG = {{{1.0 / 4, 0, 0},
                                                       {1.0 / 24, 1.0 / 12, 1.0 / 6},
                                                       {1.0 / 24, -1.0 / 12, 1.0 / 6},
                                                       {0, 0, 1}}};
-// Scratch per chunk of tiles (transformed inputs and products together), so that a
-// chunk's values are still in the last-level cache when the next stage reads them.
-constexpr int64_t kChunkFloats = int64_t{2} << 20;
 int roundUp(int a, int b) { return (a + b - 1) / b * b; }
 
 std::string options(Act act, bool residual) {
   return actOption(act) + " -DHAS_RES=" + (residual ? "1" : "0");
-}
-std::string productOptions(const ConvPlan& p, int kt) {
-  return actOption(Act::None) + " -DHAS_RES=0 -DVW=" + std::to_string(p.vw) + " -DOB=" + std::to_string(p.ob) +
-         " -DRB=1 -DKT=" + std::to_string(kt) + " -DKH=1 -DKW=1 -DST=1 -DSH=1 -DSW=1 -DDEPTHWISE=0 -DSUM_BLOCKS=0 -DOB_FAST=1" +
-         " -DWEIGHT_ITEMS=1" + (p.prefetch ? " -DPREFETCH=" + std::to_string(p.prefetch) : "");
 }
 
 // A chunk of one item: output frames t0 … t0+frames−1, tile rows ty0 … ty0+rows−1.
@@ -32,9 +26,10 @@ struct Chunk {
   int frames, rows;
 };
 
-// The largest chunk within kChunkFloats: whole frames while one fits, else rows of one.
+// The largest chunk within kPanelChunkFloats: whole frames while one fits, else rows of one.
+// tw: tiles per row, rounded up to whole blocks of 16.
 Chunk chunkFor(int C, int O, int kt, int tw, int th, int outFrames) {
-  const int64_t perRow = int64_t{kPositions} * tw, budget = kChunkFloats / perRow;
+  const int64_t perRow = int64_t{kPositions} * tw, budget = kPanelChunkFloats / perRow;
   const int64_t frames = budget / (static_cast<int64_t>(C + O) * th) - (kt - 1);
   if (frames >= 1) return {static_cast<int>(std::min<int64_t>(frames, outFrames)), th};
   const int64_t rows = budget / (static_cast<int64_t>(C) * kt + O);
@@ -70,39 +65,36 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
   return packed;
 }
 
-::cl::Event run(ocl::Queue& q, const ConvPlan& p, const ConvGeometry& g, Act act, const Launch& l,
+::cl::Event run(ocl::Queue& q, const ConvPlan& p, const ConvGeometry& g, Act act, const ConvLaunch& l,
                 const ocl::Events& wait) {
   const int C = l.xi.c, O = l.oi.c, tw = (l.oi.w + 3) / 4, th = (l.oi.h + 3) / 4, kt = g.kt;
-  const Chunk chunk = chunkFor(C, O, kt, tw, th, l.oi.t);
+  const int nblk = (tw + 15) / 16;
+  const Chunk chunk = chunkFor(C, O, kt, 16 * nblk, th, l.oi.t);
   ocl::Runtime& rt = *q.runtime;
-  // One scratch size for every layer (V, then M, in it), so the pool serves each
-  // convolution with the buffer the previous one gave back.
-  const int64_t most = int64_t{kPositions} * chunk.rows * tw;
+  // V, then M, in one scratch of the shared size.
+  const int64_t most = int64_t{kPositions} * chunk.rows * 16 * nblk;
   const int64_t vCount = most * C * (chunk.frames + kt - 1), mCount = most * O * chunk.frames;
-  const ocl::Tensor scratch = ocl::Tensor(rt, {1, std::max(kChunkFloats, vCount + mCount)});
+  const ocl::Tensor scratch = ocl::Tensor(rt, {1, std::max(kPanelChunkFloats, vCount + mCount)});
   const ocl::Tensor v = scratch.channels(0, vCount), m = scratch.channels(vCount, mCount);
   // The staged input row: every block of 16 tiles reads 68 columns from 4·(its first tile).
-  const int segw = roundUp(std::max(4 * roundUp(tw, 16) + 4, l.xi.w + g.pw), 16);
+  const int segw = roundUp(std::max(64 * nblk + 4, l.xi.w + g.pw), 16);
   auto input = rt.kernel("conv_winograd", "winograd_input", options(Act::None, false) + " -DSEGW=" + std::to_string(segw));
-  auto products = rt.kernel("conv", "conv_direct", productOptions(p, kt));
+  auto products = panelProducts(rt, p.ob, kt, Act::None, false, false);
   auto output = rt.kernel("conv_winograd", "winograd_output", options(act, l.res != nullptr));
   const ocl::Tensor& r = l.res ? *l.res : l.bias;
   const cl_int nob = (O + p.ob - 1) / p.ob;
-  ConvGeometry frames;  // the products: kt taps over the chunk's input frames
-  frames.kt = kt;
   ::cl::Event last;
   ocl::Events first = wait;
   for (cl_int n = 0; n < l.oi.n; ++n)
     for (cl_int t0 = 0; t0 < l.oi.t; t0 += chunk.frames)
       for (cl_int ty0 = 0; ty0 < th; ty0 += chunk.rows) {
         const cl_int nf = std::min(chunk.frames, l.oi.t - t0), nty = std::min(chunk.rows, th - ty0);
-        const cl_int in = (nf + kt - 1) * nty, out = nf * nty, per = nty * tw;
-        const ConvImages vi{kPositions, C, nf + kt - 1, 1, per, C * in * tw, in * tw, per},
-            mi{kPositions, O, nf, 1, per, O * out * tw, out * tw, per};
-        input.launch(q, ocl::Range(in, C), ocl::Range(1, 1), first, l.x, l.xi, l.oi, g, v, n, t0 - g.pt, ty0, nty, in);
+        const cl_int in = (nf + kt - 1) * nty, out = nf * nty, blocks = nty * nblk;
+        input.launch(q, ocl::Range(C, in), ocl::Range(1, 1), first, l.x, l.xi, l.oi, g, v, n, t0 - g.pt, ty0, nty, in);
         first.clear();
-        products.launch(q, ocl::Range(nob, (per + p.vw - 1) / p.vw, kPositions * nf), ocl::Range(1, 1, 1), {}, v, vi,
-                        l.weights, l.zeros, m, mi, l.zeros, 0, frames, nob, cl_int{1});
+        products.launch(q, ocl::Range(nob, blocks, kPositions * nf), ocl::Range(1, 1, 1), {}, v, l.weights, m,
+                        cl_int{C}, cl_int{C}, cl_int{0}, cl_int{O}, blocks, nf + kt - 1, nf, l.bias, l.bias,
+                        cl_int{0}, l.oi, cl_int{0}, cl_int{0}, cl_int{0}, cl_int{1}, cl_int{1});
         last = output.launch(q, ocl::Range(out, O), ocl::Range(1, 1), {}, m, l.oi, l.bias, l.out, r, l.resNs, n, t0,
                              ty0, nty, out);
       }

@@ -7,31 +7,20 @@ namespace bidacl::ops::winograd {
 
 // The Winograd convolution F(4×4, 3×3) (kernels/conv_winograd.cl): an ungrouped
 // convolution of 3×3 taps, stride 1, over each frame (and any kt taps over frames, at
-// frame stride 1) as an input transform, 36 products (conv_direct with WEIGHT_ITEMS,
-// kt taps over the transformed frames) and an output transform: a quarter of the
+// frame stride 1) as an input transform, 36 products (kt taps over the transformed
+// frames) and an output transform: a quarter of the
 // multiplications, for a chunk's scratch of 2.25× its input and output values.
 bool eligible(const ConvShape& s);
 
 // The weights G·g·Gᵀ of each (output channel, input channel, frame tap), packed for
-// conv_direct's blocks of ob output channels, item ξ after item ξ: [36][O/ob][C][kt][ob].
+// the products' blocks of ob output channels, item ξ after item ξ: [36][O/ob][C][kt][ob].
 // weight: PyTorch's (O, C, kt, 3, 3).
 std::vector<float> transformWeights(const std::vector<float>& weight, int outChannels, int inChannels, int kt,
                                     int ob);
 
 // out = act(conv(x) + bias + res), as ConvCore::run, with the weights of
-// transformWeights and `zeros` (at least ⌈O/ob⌉·ob zeros) as the products' bias.
-struct Launch {
-  const ocl::Tensor& x;
-  const ConvImages& xi;
-  const ocl::Tensor& weights;
-  const ocl::Tensor& bias;
-  const ocl::Tensor& zeros;
-  const ocl::Tensor& out;
-  const ConvImages& oi;
-  const ocl::Tensor* res;
-  int resNs;
-};
-::cl::Event run(ocl::Queue& q, const ConvPlan& p, const ConvGeometry& g, Act act, const Launch& l,
+// transformWeights.
+::cl::Event run(ocl::Queue& q, const ConvPlan& p, const ConvGeometry& g, Act act, const ConvLaunch& l,
                 const ocl::Events& wait);
 
 }  // namespace bidacl::ops::winograd

@@ -1,0 +1,161 @@
+// Convolutions as matrix products over packed panels, the way a CPU GEMM runs them.
+//
+// A panel holds C input channels × 16 lanes (16 output pixels or tiles) contiguously:
+// v[((frame·blocks + b)·C + c)·16 + lane] for the Winograd path, whose KT taps run over
+// frames; v[((b·C + c)·KT + tap)·16 + lane] for im2col, whose taps are its own. Read as
+// one stream per work-item, it stays in cache for the next work-item. The tensors' own channel planes are H·W apart,
+// often a power of two: a work-item that walks C channels of a plane then hits one
+// cache set C times and loses its input before its neighbours can reuse it (measured:
+// a 1×1 conv of 324 channels runs 1.5× faster at 31×64 than at 32×64).
+//
+// pack_panels copies each tap's inputs into panels (im2col, one frame per tap);
+// kernels/conv_winograd.cl's input transform writes the Winograd path's.
+
+#ifndef OB
+#define OB 6
+#endif
+#ifndef KT
+#define KT 1
+#endif
+#ifndef KH
+#define KH 1
+#endif
+#ifndef KW
+#define KW 1
+#endif
+#ifndef IM2COL
+#define IM2COL 0
+#endif
+#ifndef HAS_RES
+#define HAS_RES 0
+#endif
+
+typedef union {
+  float16 v;
+  float s[16];
+} panel_lanes;
+
+DEFINE_ACTIVATE(float16)
+
+// The products, one work-item per (block of OB output channels, block b of 16 lanes,
+// item ξ and output frame f): sum(o, lanes) = Σ_c Σ_kt u[ξ](o, c, kt) · v[ξ](c, frame
+// f + kt, lanes). OB·16 sums in registers, one 16-lane load and OB broadcast weights
+// per (c, kt): the register block of a GEMM micro-kernel (OB follows the device's
+// vector width: 6 with AVX2's 16 registers). u is packed [items][O/OB][wc][KT][OB]
+// (zeros past O) and the panels hold its channels c0 … c0+C−1; blocks: panels per
+// frame; inFrames = outFrames + KT − 1.
+// IM2COL 0 stores the sums at m[((ξ·O + o)·outFrames + f)·blocks·16 + 16·b + lane];
+// IM2COL 1 (one item, one frame, taps in the panels) sums into pixel p0 + 16·b + lane (< pixels) of
+// image (n, t) of oi, its rows contiguous: the first chunk of channels adds the bias,
+// later ones what is there, the last one the residual and the activation.
+__kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, int c0, int O, int blocks,
+                             int inFrames, int outFrames, CTENSOR(bias), CTENSOR(res), int res_ns, conv_images oi,
+                             int n, int t, int p0, int first, int last) {
+  const int ob = get_global_id(0), b = get_global_id(1), z = get_global_id(2);
+  const int f = z % outFrames, xi = z / outFrames, nob = (O + OB - 1) / OB;
+#if IM2COL
+  const __global float* vp = PTR(v) + b * C * KT * 16;
+#define PANEL_AT(c, kt) (vp + ((c) * KT + (kt)) * 16)
+#else
+  const int panel = C * 16, frame = blocks * panel;
+  const __global float* vp = PTR(v) + (xi * inFrames + f) * frame + b * panel;
+#define PANEL_AT(c, kt) (vp + (kt) * frame + (c) * 16)
+#endif
+  const __global float* wp = PTR(u) + ((xi * nob + ob) * wc + c0) * KT * OB;
+  float16 acc[OB];
+#pragma unroll
+  for (int o = 0; o < OB; ++o) acc[o] = (float16)(0.0f);
+  for (int c = 0; c < C; ++c) {
+#pragma unroll
+    for (int kt = 0; kt < KT; ++kt) {
+      const float16 x = vload16(0, PANEL_AT(c, kt));
+      const __global float* wk = wp + (c * KT + kt) * OB;
+#pragma unroll
+      for (int o = 0; o < OB; ++o) acc[o] = fma((float16)(wk[o]), x, acc[o]);
+    }
+  }
+#if IM2COL
+  const int p = p0 + 16 * b, count = min(16, oi.h * oi.w - p);
+#pragma unroll
+  for (int o = 0; o < OB; ++o) {
+    const int oc = ob * OB + o;
+    if (oc >= O) break;
+    const int at = oc * oi.cs + t * oi.ts + p;
+    __global float* op = PTR(m) + n * oi.ns + at;
+    if (count == 16) {
+      float16 s = acc[o] + (first ? (float16)(PTR(bias)[oc]) : vload16(0, op));
+#if HAS_RES
+      if (last) s += vload16(0, PTR(res) + n * res_ns + at);
+#endif
+      vstore16(last ? activate_float16(s) : s, 0, op);
+      continue;
+    }
+    panel_lanes l;
+    l.v = acc[o];
+    for (int i = 0; i < count; ++i) {
+      float s = l.s[i] + (first ? PTR(bias)[oc] : op[i]);
+#if HAS_RES
+      if (last) s += PTR(res)[n * res_ns + at + i];
+#endif
+      op[i] = last ? activate(s) : s;
+    }
+  }
+#else
+  __global float* mp = PTR(m) + ((xi * O + ob * OB) * outFrames + f) * blocks * 16 + b * 16;
+#pragma unroll
+  for (int o = 0; o < OB; ++o)
+    if (ob * OB + o < O) vstore16(acc[o], 0, mp + o * outFrames * blocks * 16);
+#endif
+}
+
+// im2col into panels: one work-item per (input channel c0 + c, PACK_BLOCKS blocks of
+// 16 output pixels p0 + 16·b + lane of image (n, t) of oi, stride 1; PoCL spends more
+// on a work-item than on copying one block): for each tap (ky, kx) the inputs at
+// (y + ky − ph, x + kx − pw), zeros outside. A block inside one row loads each input
+// row it needs once, through a staged segment with its zeros where it meets the
+// padding.
+#define SEG (16 + KW - 1)
+#define PACK_BLOCKS 8
+inline void pack_block(const __global float* xc, conv_images xi, conv_images oi, conv_geometry g,
+                       __global float* dst, int p) {
+  const int y = p / oi.w, x = p % oi.w, xs = x - g.pw;
+#pragma unroll
+  for (int ky = 0; ky < KH; ++ky) {
+    const int yi = y + ky - g.ph;
+    __global float* out = dst + ky * KW * 16;
+    if (x + 16 <= oi.w) {
+      const bool rowIn = yi >= 0 && yi < xi.h;
+      if (rowIn && xs >= 0 && xs + SEG <= xi.w) {
+#pragma unroll
+        for (int kx = 0; kx < KW; ++kx) vstore16(vload16(0, xc + yi * xi.w + xs + kx), 0, out + kx * 16);
+        continue;
+      }
+      float seg[SEG];
+      for (int i = 0; i < SEG; ++i) {
+        const int xq = xs + i;
+        seg[i] = rowIn && xq >= 0 && xq < xi.w ? xc[yi * xi.w + xq] : 0.0f;
+      }
+#pragma unroll
+      for (int kx = 0; kx < KW; ++kx) vstore16(vload16(0, seg + kx), 0, out + kx * 16);
+      continue;
+    }
+#pragma unroll
+    for (int kx = 0; kx < KW; ++kx) {
+      panel_lanes l;
+      for (int i = 0; i < 16; ++i) {
+        const int q = p + i, yq = q / oi.w + ky - g.ph, xq = q % oi.w + kx - g.pw;
+        const bool in = q < oi.h * oi.w && yq >= 0 && yq < xi.h && xq >= 0 && xq < xi.w;
+        l.s[i] = in ? xc[yq * xi.w + xq] : 0.0f;
+      }
+      vstore16(l.v, 0, out + kx * 16);
+    }
+  }
+}
+
+__kernel void pack_panels(CTENSOR(x), conv_images xi, conv_images oi, conv_geometry g, TENSOR(v), int c0, int C,
+                          int n, int t, int p0, int blocks) {
+  const int c = get_global_id(0), b0 = get_global_id(1) * PACK_BLOCKS;
+  const __global float* xc = PTR(x) + n * xi.ns + (c0 + c) * xi.cs + t * xi.ts;
+  for (int b = b0; b < min(blocks, b0 + PACK_BLOCKS); ++b)
+    pack_block(xc, xi, oi, g, PTR(v) + (b * C + c) * KH * KW * 16, p0 + 16 * b);
+}

@@ -1,0 +1,13 @@
+#include "net/ops/conv_panels.h"
+
+#include <string>
+
+namespace bidacl::ops {
+
+ocl::Kernel panelProducts(ocl::Runtime& rt, int ob, int kt, Act act, bool residual, bool im2col) {
+  return rt.kernel("conv_panels", "panel_products",
+                   actOption(act) + " -DHAS_RES=" + (residual ? "1" : "0") + " -DOB=" + std::to_string(ob) +
+                       " -DKT=" + std::to_string(kt) + " -DIM2COL=" + (im2col ? "1" : "0"));
+}
+
+}  // namespace bidacl::ops
