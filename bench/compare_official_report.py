@@ -129,7 +129,7 @@ def _roofline(ax, d):
     ax.set_yscale("log")
     ax.set_xlim(lo, hi)
     ys = [p["gflops"] for p in points]
-    ax.set_ylim(min(ys + [peak or 1]) / 3, (peak or max(ys + [1])) * 2)
+    ax.set_ylim(min(ys + [peak or 1]) / 3, max(ys + [peak or 1]) * 2)
     ax.set_xlabel("arithmetic intensity (FLOP per compulsory byte: inputs, weights, output once)")
     ax.set_ylabel("GFLOP/s (a direct convolution's FLOPs over the time: a Winograd plan can pass the peak)")
     ax.grid(alpha=0.3, which="both")

@@ -51,21 +51,42 @@ typedef union {
   float s[16];
 } lanes16;
 
-// Column k of each of the 16 tiles that start at s, s + 4, …, s + 60 (k = 0 … 5), from
-// two sets of four loads and even/odd splits: lane i of c[k] is s[4i + k].
+// 4×4 transposes within each 128-bit half of r[0…3]: lane q of half h of o[k] is lane k
+// of half h of r[q]. Shuffles within 128 bits only (AVX2 pays extra for crossing them).
+inline void transpose4x4(const float8 r[4], float8 o[4]) {
+  const float8 t0 = shuffle2(r[0], r[1], (uint8)(0, 8, 1, 9, 4, 12, 5, 13));
+  const float8 t1 = shuffle2(r[0], r[1], (uint8)(2, 10, 3, 11, 6, 14, 7, 15));
+  const float8 t2 = shuffle2(r[2], r[3], (uint8)(0, 8, 1, 9, 4, 12, 5, 13));
+  const float8 t3 = shuffle2(r[2], r[3], (uint8)(2, 10, 3, 11, 6, 14, 7, 15));
+  o[0] = shuffle2(t0, t2, (uint8)(0, 1, 8, 9, 4, 5, 12, 13));
+  o[1] = shuffle2(t0, t2, (uint8)(2, 3, 10, 11, 6, 7, 14, 15));
+  o[2] = shuffle2(t1, t3, (uint8)(0, 1, 8, 9, 4, 5, 12, 13));
+  o[3] = shuffle2(t1, t3, (uint8)(2, 3, 10, 11, 6, 7, 14, 15));
+}
+
+// Column k (k = 0 … 5) of each of the 16 tiles that start at s, s + 4, …, s + 60. A
+// block's lanes hold its tiles in the order the transposes leave them,
+//   lane:  0 1 2 3  4 5 6 7  8  9 10 11   12 13 14 15
+//   tile:  0 2 4 6  1 3 5 7  8 10 12 14    9 11 13 15,
+// which the products ignore and the output transform's transposes undo. Columns 4
+// and 5 are columns 0 and 1 of the next tile: the same transposes of loads 4 later.
 inline void tile_columns(const float* s, float16 c[6]) {
-  const float16 a0 = vload16(0, s), a1 = vload16(0, s + 16), a2 = vload16(0, s + 32), a3 = vload16(0, s + 48);
-  const float16 b0 = vload16(0, s + 4), b1 = vload16(0, s + 20), b2 = vload16(0, s + 36), b3 = vload16(0, s + 52);
-  const float16 ae = (float16)(a0.even, a1.even), aE = (float16)(a2.even, a3.even);
-  const float16 ao = (float16)(a0.odd, a1.odd), aO = (float16)(a2.odd, a3.odd);
-  const float16 be = (float16)(b0.even, b1.even), bE = (float16)(b2.even, b3.even);
-  const float16 bo = (float16)(b0.odd, b1.odd), bO = (float16)(b2.odd, b3.odd);
-  c[0] = (float16)(ae.even, aE.even);
-  c[1] = (float16)(ao.even, aO.even);
-  c[2] = (float16)(ae.odd, aE.odd);
-  c[3] = (float16)(ao.odd, aO.odd);
-  c[4] = (float16)(be.even, bE.even);
-  c[5] = (float16)(bo.even, bO.even);
+  float8 lo[4], hi[4], o[4], p[4];
+#pragma unroll
+  for (int h = 0; h < 2; ++h) {
+#pragma unroll
+    for (int q = 0; q < 4; ++q) {
+      lo[q] = vload8(0, s + 32 * h + 8 * q);
+      hi[q] = vload8(0, s + 32 * h + 8 * q + 4);
+    }
+    transpose4x4(lo, o);
+    transpose4x4(hi, p);
+    if (h == 0) {
+      c[0].lo = o[0], c[1].lo = o[1], c[2].lo = o[2], c[3].lo = o[3], c[4].lo = p[0], c[5].lo = p[1];
+    } else {
+      c[0].hi = o[0], c[1].hi = o[1], c[2].hi = o[2], c[3].hi = o[3], c[4].hi = p[0], c[5].hi = p[1];
+    }
+  }
 }
 
 // Input row y into seg, column j of seg being input column j − pw, zeros outside the
@@ -125,18 +146,18 @@ __kernel void winograd_input(CTENSOR(x), conv_images xi, conv_images oi, conv_ge
 
 DEFINE_ACTIVATE(float16)
 
-// Lanes i of y[0…3] (column j of 16 tiles) as the 64 consecutive values 4i + j of a row.
-inline void interleave4(const float16 y[4], float16 out[4]) {
-  const float16 lo01 = shuffle2(y[0], y[1], (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
-  const float16 hi01 = shuffle2(y[0], y[1], (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
-  const float16 lo23 = shuffle2(y[2], y[3], (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23));
-  const float16 hi23 = shuffle2(y[2], y[3], (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31));
-  const uint16 first = (uint16)(0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
-  const uint16 second = (uint16)(8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31);
-  out[0] = shuffle2(lo01, lo23, first);
-  out[1] = shuffle2(lo01, lo23, second);
-  out[2] = shuffle2(hi01, hi23, first);
-  out[3] = shuffle2(hi01, hi23, second);
+// Column j (j = 0 … 3) of the outputs of a block's 16 tiles, in tile_columns' lane
+// order, as the 64 consecutive values of their row: the same transposes undo it.
+inline void tile_row(const float16 y[4], float16 out[4]) {
+  float8 a[4], b[4], ra[4], rb[4];
+#pragma unroll
+  for (int j = 0; j < 4; ++j) a[j] = y[j].lo, b[j] = y[j].hi;
+  transpose4x4(a, ra);
+  transpose4x4(b, rb);
+  out[0] = (float16)(ra[0], ra[1]);
+  out[1] = (float16)(ra[2], ra[3]);
+  out[2] = (float16)(rb[0], rb[1]);
+  out[3] = (float16)(rb[2], rb[3]);
 }
 
 // One work-item per (row of tiles, output channel), 16 tiles at a time as vector
@@ -174,7 +195,7 @@ __kernel void winograd_output(CTENSOR(m), conv_images oi, CTENSOR(bias), TENSOR(
       if (y >= oi.h) break;
       float16 cols[4], row[4];
       A_T(am[i], cols);
-      interleave4(cols, row);
+      tile_row(cols, row);
       const int at = y * oi.w + x0;
 #pragma unroll
       for (int s = 0; s < 4; ++s) {
