@@ -4,6 +4,13 @@
 #define CTENSOR(name) __global const float* name##_base, int name##_off
 #define PTR(name) (name##_base + name##_off)
 
+// Helpers pass float16 by value; clang notes that without AVX-512 that changes their
+// call ABI (-Wpsabi), which cannot matter inside one program whose helpers are all
+// inlined, and PoCL printed a count of those notes to stderr on every cold build.
+#ifdef __clang__
+#pragma clang diagnostic ignored "-Wpsabi"
+#endif
+
 // Convolution geometry, passed by value (mirrored in net/ops/conv_core.h, whose
 // static_asserts pin the layout: ints only, so no padding on either side).
 // conv_images: n items of t images of c channels of h×w pixels; item i starts at i·ns,
