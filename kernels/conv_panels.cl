@@ -3,13 +3,14 @@
 // A panel holds C input channels × 16 lanes (16 output pixels or tiles) contiguously:
 // v[((frame·blocks + b)·C + c)·16 + lane] for the Winograd path, whose KT taps run over
 // frames; v[((b·C + c)·KT + tap)·16 + lane] for im2col, whose taps are its own. Read as
-// one stream per work-item, it stays in cache for the next work-item. The tensors' own channel planes are H·W apart,
-// often a power of two: a work-item that walks C channels of a plane then hits one
-// cache set C times and loses its input before its neighbours can reuse it (measured:
-// a 1×1 conv of 324 channels runs 1.5× faster at 31×64 than at 32×64).
+// one stream per work-item, it stays in cache for the next work-item. The tensors' own
+// channel planes are H·W apart, often a power of two: a work-item that walks C channels
+// of a plane then hits one cache set C times and loses its input before its neighbours
+// can reuse it (measured: a 1×1 conv of 324 channels runs 1.5× faster at 31×64 than at
+// 32×64).
 //
-// pack_panels copies each tap's inputs into panels (im2col, one frame per tap);
-// kernels/conv_winograd.cl's input transform writes the Winograd path's.
+// pack_panels writes the im2col panels; kernels/conv_winograd.cl's input transform
+// writes the Winograd path's.
 
 #ifndef OB
 #define OB 6
@@ -45,9 +46,9 @@ DEFINE_ACTIVATE(float16)
 // (zeros past O) and the panels hold its channels c0 … c0+C−1; blocks: panels per
 // frame; inFrames = outFrames + KT − 1.
 // IM2COL 0 stores the sums at m[((ξ·O + o)·outFrames + f)·blocks·16 + 16·b + lane];
-// IM2COL 1 (one item, one frame, taps in the panels) sums into pixel p0 + 16·b + lane (< pixels) of
-// image (n, t) of oi, its rows contiguous: the first chunk of channels adds the bias,
-// later ones what is there, the last one the residual and the activation.
+// IM2COL 1 (one item, one frame, taps in the panels) sums into pixel p0 + 16·b + lane
+// (< pixels) of image (n, t) of oi, its rows contiguous: the first chunk of channels
+// adds the bias, later ones what is there, the last one the residual and the activation.
 __kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, int c0, int O, int blocks,
                              int inFrames, int outFrames, CTENSOR(bias), CTENSOR(res), int res_ns, conv_images oi,
                              int n, int t, int p0, int first, int last) {

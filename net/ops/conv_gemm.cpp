@@ -36,8 +36,8 @@ bool eligible(const ConvShape& s) {
       for (cl_int b0 = 0; b0 < blocks; b0 += chunk)
         for (cl_int c0 = 0; c0 < C; c0 += cc) {
           const cl_int nb = std::min(chunk, blocks - b0), p0 = 16 * b0, nc = std::min(cc, C - c0);
-          pack.launch(q, ocl::Range(nc, (nb + kPackBlocks - 1) / kPackBlocks), ocl::Range(1, 1), first, l.x, l.xi, l.oi, g, panels, c0, nc, n, t, p0,
-                      nb);
+          pack.launch(q, ocl::Range(nc, (nb + kPackBlocks - 1) / kPackBlocks), ocl::Range(1, 1), first, l.x, l.xi,
+                      l.oi, g, panels, c0, nc, n, t, p0, nb);
           first.clear();
           last = products.launch(q, ocl::Range(nob, nb, 1), ocl::Range(1, 1, 1), {}, panels, l.weights, l.out, nc,
                                  cl_int{C}, c0, cl_int{O}, nb, cl_int{taps}, cl_int{1}, l.bias, r, l.resNs, l.oi, n,
