@@ -60,6 +60,12 @@ inline float activate(float x) {
   }
 }
 
+// A float16's lanes one by one (the partial blocks of the explicitly vectorised kernels).
+typedef union {
+  float16 v;
+  float s[16];
+} lanes16;
+
 // activate_T(x): the epilogue on a whole vector of type T (PoCL's vector erf/exp/tanh
 // are SIMD; per-lane calls to activate() would not be). Same cases as activate().
 #define DEFINE_ACTIVATE(T)                                                       \

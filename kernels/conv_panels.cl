@@ -31,11 +31,6 @@
 #define HAS_RES 0
 #endif
 
-typedef union {
-  float16 v;
-  float s[16];
-} panel_lanes;
-
 DEFINE_ACTIVATE(float16)
 
 // The products, one work-item per (block of OB output channels, block b of 16 lanes,
@@ -91,7 +86,7 @@ __kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, i
       vstore16(last ? activate_float16(s) : s, 0, op);
       continue;
     }
-    panel_lanes l;
+    lanes16 l;
     l.v = acc[o];
     for (int i = 0; i < count; ++i) {
       float s = l.s[i] + (first ? PTR(bias)[oc] : op[i]);
@@ -116,7 +111,9 @@ __kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, i
 // row it needs once, through a staged segment with its zeros where it meets the
 // padding.
 #define SEG (16 + KW - 1)
+#ifndef PACK_BLOCKS
 #define PACK_BLOCKS 8
+#endif
 inline void pack_block(const __global float* xc, conv_images xi, conv_images oi, conv_geometry g,
                        __global float* dst, int p) {
   const int y = p / oi.w, x = p % oi.w, xs = x - g.pw;
@@ -142,7 +139,7 @@ inline void pack_block(const __global float* xc, conv_images xi, conv_images oi,
     }
 #pragma unroll
     for (int kx = 0; kx < KW; ++kx) {
-      panel_lanes l;
+      lanes16 l;
       for (int i = 0; i < 16; ++i) {
         const int q = p + i, yq = q / oi.w + ky - g.ph, xq = q % oi.w + kx - g.pw;
         const bool in = q < oi.h * oi.w && yq >= 0 && yq < xi.h && xq >= 0 && xq < xi.w;

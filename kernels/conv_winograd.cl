@@ -46,11 +46,6 @@
 #define SEGW 144
 #endif
 
-typedef union {
-  float16 v;
-  float s[16];
-} lanes16;
-
 // 4×4 transposes within each 128-bit half of r[0…3]: lane q of half h of o[k] is lane k
 // of half h of r[q]. Shuffles within 128 bits only (AVX2 pays extra for crossing them).
 inline void transpose4x4(const float8 r[4], float8 o[4]) {

@@ -8,4 +8,8 @@ enum class Act : int { None = 0, ReLU = 1, LeakyReLU01 = 2, GELU = 3, Sigmoid = 
 
 // The build option that selects the epilogue in a kernel program.
 inline std::string actOption(Act a) { return "-DACT=" + std::to_string(static_cast<int>(a)); }
+// The same with HAS_RES, for the kernels whose epilogue may add a residual first.
+inline std::string epilogueOptions(Act a, bool residual) {
+  return actOption(a) + " -DHAS_RES=" + (residual ? "1" : "0");
+}
 }  // namespace bidacl::ops

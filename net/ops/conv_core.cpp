@@ -41,7 +41,7 @@ std::string sizes(const ConvGeometry& g) {
 }
 
 std::string options(const ConvPlan& p, const ConvGeometry& g, Act act, bool residual) {
-  std::string s = actOption(act) + " -DHAS_RES=" + (residual ? "1" : "0");
+  std::string s = epilogueOptions(act, residual);
   switch (p.path) {
     case ConvPlan::Path::Generic: return s;
     case ConvPlan::Path::Tiled:

@@ -8,7 +8,7 @@ namespace bidacl::ops::gemm {
 namespace {
 // The reduction depth (channels × taps) of one pass: 2048 × 16 lanes × 4 bytes = 128 kB.
 constexpr int kPassDepth = 2048;
-constexpr int kPackBlocks = 8;  // PACK_BLOCKS of kernels/conv_panels.cl
+constexpr int kPackBlocks = 8;  // blocks of 16 pixels per work-item of pack_panels
 }  // namespace
 
 bool eligible(const ConvShape& s) {
@@ -25,7 +25,9 @@ bool eligible(const ConvShape& s) {
   const int chunk = static_cast<int>(std::clamp<int64_t>(kPanelChunkFloats / (int64_t{taps} * cc * 16), 1, blocks));
   ocl::Runtime& rt = *q.runtime;
   const ocl::Tensor panels(rt, {1, std::max(kPanelChunkFloats, int64_t{taps} * cc * 16 * chunk)});
-  auto pack = rt.kernel("conv_panels", "pack_panels", "-DKH=" + std::to_string(g.kh) + " -DKW=" + std::to_string(g.kw));
+  auto pack = rt.kernel("conv_panels", "pack_panels",
+                        "-DKH=" + std::to_string(g.kh) + " -DKW=" + std::to_string(g.kw) +
+                            " -DPACK_BLOCKS=" + std::to_string(kPackBlocks));
   auto products = panelProducts(rt, p.ob, taps, act, l.res != nullptr, true);
   const ocl::Tensor& r = l.res ? *l.res : l.bias;
   const cl_int nob = (O + p.ob - 1) / p.ob;

@@ -86,10 +86,11 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, CpuPaths 
   p.path = ConvPlan::Path::Direct;
   p.obFast = true;
   const bool wide = s.inChannels >= kWinogradChannels && s.outChannels >= kWinogradChannels;
+  const bool avx2 = paths.vectorFloats < 16;
   // The products' register block: 16 tiles × ob output channels of accumulators, half
   // the register file: 16 vectors with AVX-512, 12 of AVX2's 16 (measured there: ob 6
   // is 20 % faster than 16, which spills).
-  const int productBlock = paths.vectorFloats >= 16 ? std::min(16, pow2AtLeast(s.outChannels)) : 6;
+  const int productBlock = avx2 ? 6 : std::min(16, pow2AtLeast(s.outChannels));
   if (paths.winograd && wide && winograd::eligible(s)) {
     p.path = ConvPlan::Path::Winograd;
     p.ob = productBlock;
@@ -98,7 +99,7 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, CpuPaths 
   }
   // Measured on AVX2 only (1×5, 5×1, 1×1 and 1×15 layers of 128–384 channels:
   // 1.2–1.9× the direct kernel); AVX-512 keeps the direct plans measured there.
-  if (paths.gemm && wide && gemm::eligible(s) && paths.vectorFloats < 16) {
+  if (paths.gemm && wide && gemm::eligible(s) && avx2) {
     p.path = ConvPlan::Path::Gemm;
     p.ob = productBlock;
     p.rb = 1;
@@ -110,7 +111,6 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, CpuPaths 
   // row: there 8 pixels × 12 channels measured 1.2× 16 × 6.
   // 3-D kernels sum each input channel's taps apart (SUM_BLOCKS in kernels/conv.cl): the
   // partial sums double the accumulators, so half the block keeps them in registers.
-  const bool avx2 = paths.vectorFloats < 16;
   if (avx2 && s.kh == 1 && s.kw > 1 && s.kt == 1 && s.outChannels >= 12) {
     p.vw = 8;
     p.prefetch = 3 * p.vw * s.sw;

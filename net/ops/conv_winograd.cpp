@@ -17,10 +17,6 @@ constexpr std::array<std::array<double, 3>, 6> kG = {{{1.0 / 4, 0, 0},
                                                       {0, 0, 1}}};
 int roundUp(int a, int b) { return (a + b - 1) / b * b; }
 
-std::string options(Act act, bool residual) {
-  return actOption(act) + " -DHAS_RES=" + (residual ? "1" : "0");
-}
-
 // A chunk of one item: output frames t0 … t0+frames−1, tile rows ty0 … ty0+rows−1.
 struct Chunk {
   int frames, rows;
@@ -78,9 +74,9 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
   const ocl::Tensor v = scratch.channels(0, vCount), m = scratch.channels(vCount, mCount);
   // The staged input row: every block of 16 tiles reads 68 columns from 4·(its first tile).
   const int segw = roundUp(std::max(64 * nblk + 4, l.xi.w + g.pw), 16);
-  auto input = rt.kernel("conv_winograd", "winograd_input", options(Act::None, false) + " -DSEGW=" + std::to_string(segw));
+  auto input = rt.kernel("conv_winograd", "winograd_input", epilogueOptions(Act::None, false) + " -DSEGW=" + std::to_string(segw));
   auto products = panelProducts(rt, p.ob, kt, Act::None, false, false);
-  auto output = rt.kernel("conv_winograd", "winograd_output", options(act, l.res != nullptr));
+  auto output = rt.kernel("conv_winograd", "winograd_output", epilogueOptions(act, l.res != nullptr));
   const ocl::Tensor& r = l.res ? *l.res : l.bias;
   const cl_int nob = (O + p.ob - 1) / p.ob;
   ::cl::Event last;
