@@ -27,7 +27,19 @@ typedef struct {
   int groups;
 } conv_geometry;
 
-inline float gelu_erf(float x) { return 0.5f * x * (1.0f + erf(x * 0.70710678118654752f)); }
+// GELU with erf, erf by Abramowitz and Stegun's formula 7.1.26 (Handbook of
+// Mathematical Functions, 1964): 1 − (a1·t + … + a5·t⁵)·exp(−u²), t = 1/(1 + p·u),
+// |error| ≤ 1.5e-7, so GELU's stays below 1e-7·|x|. FMAs, one division and exp: on
+// the 1.08 M outputs of one pass of BiDAStereo's 1×1×15 384→128 conv (Zen 2, PoCL)
+// it cost 4 ms where PoCL's erf cost 15. gelu_T(x) for float and vector types T.
+#define DEFINE_GELU(T)                                                                            \
+  __attribute__((always_inline)) inline T gelu_##T(T x) {                                        \
+    const T u = fabs(x) * 0.70710678118654752f, t = 1.0f / (1.0f + 0.3275911f * u);               \
+    const T p = ((((1.061405429f * t - 1.453152027f) * t + 1.421413741f) * t - 0.284496736f) * t + \
+                 0.254829592f) * t;                                                               \
+    return 0.5f * x * (1.0f + copysign(1.0f - p * exp(-u * u), x));                               \
+  }
+DEFINE_GELU(float)
 inline float sigmoid_f(float x) { return 1.0f / (1.0f + exp(-x)); }
 inline float leaky01(float x) { return x > 0.0f ? x : 0.1f * x; }
 inline float leaky001(float x) { return x > 0.0f ? x : 0.01f * x; }
@@ -51,7 +63,7 @@ inline float activate(float x) {
   switch (ACT) {
     case ACT_RELU: return fmax(x, 0.0f);
     case ACT_LEAKY01: return leaky01(x);
-    case ACT_GELU: return gelu_erf(x);
+    case ACT_GELU: return gelu_float(x);
     case ACT_SIGMOID: return sigmoid_f(x);
     case ACT_TANH: return tanh(x);
     case ACT_RELU6: return fmin(fmax(x, 0.0f), 6.0f);
@@ -66,14 +78,15 @@ typedef union {
   float s[16];
 } lanes16;
 
-// activate_T(x): the epilogue on a whole vector of type T (PoCL's vector erf/exp/tanh
+// activate_T(x): the epilogue on a whole vector of type T (PoCL's vector exp/tanh
 // are SIMD; per-lane calls to activate() would not be). Same cases as activate().
 #define DEFINE_ACTIVATE(T)                                                       \
+  DEFINE_GELU(T)                                                                 \
   __attribute__((always_inline)) inline T activate_##T(T x) {                    \
     switch (ACT) {                                                               \
       case ACT_RELU: return fmax(x, (T)(0.0f));                                  \
       case ACT_LEAKY01: return select(0.1f * x, x, x > (T)(0.0f));               \
-      case ACT_GELU: return 0.5f * x * (1.0f + erf(x * 0.70710678118654752f));   \
+      case ACT_GELU: return gelu_##T(x);                                         \
       case ACT_SIGMOID: return 1.0f / (1.0f + exp(-x));                          \
       case ACT_TANH: return tanh(x);                                             \
       case ACT_RELU6: return fmin(fmax(x, (T)(0.0f)), (T)(6.0f));                \

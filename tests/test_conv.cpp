@@ -97,7 +97,11 @@ TEST_CASE("the CPU planner picks the vectorised paths for the networks' layers")
   CHECK(avx2(layer(256, 324, 1)).path == P::Gemm);
   CHECK(cpu(row).path == P::Direct);
   CHECK(ops::choosePlan("CPU", row, {true, false, 8}).path == P::Direct);
-  CHECK(avx2(layer(128, 384, 1, 1, 2)).path == P::Direct);
+  // Stride 2 from 64 input channels (the encoders' downsampling), not IGEV's 32→48 stem.
+  CHECK(avx2(layer(128, 384, 1, 1, 2)).path == P::Gemm);
+  CHECK(avx2(layer(96, 64, 3, 1, 2)).path == P::Gemm);
+  CHECK(avx2(layer(48, 32, 3, 1, 2)).path == P::Direct);
+  CHECK(cpu(layer(96, 64, 3, 1, 2)).path == P::Direct);
   CHECK(avx2(layer(8, 384, 1)).path == P::Direct);
   CHECK(avx2(layer(48, 96, 3)).path == P::Winograd);
   CHECK(cpu(layer(64, 3, 7, 1, 2)).path == P::Direct);

@@ -141,16 +141,26 @@ std::vector<OpCase> convCases() {
       Spec({1, 48, 6, 40, 40}, {32, 48, 3, 3, 3}, Act::LeakyReLU001),
       Spec({1, 3, 7, 9}, {5, 3, 3, 3}).force(plan(P::Winograd, 16, 8, 1, 1)).small(),
       // im2col and panel products (the CPU planner's choice for one kernel row or column
-      // with ≥ 16 channels on AVX2): partial blocks across rows, views, a residual,
-      // output channels that do not fill a block, several chunks of panels, 3-D kernels
+      // with ≥ 16 channels on AVX2; row segments for a row): partial blocks across rows,
+      // views, a residual, output channels that do not fill a block, several chunks of
+      // panels, several passes over channels with chunks of row segments, 3-D kernels
       // folded onto rows and onto frames, and a forced plan of few channels.
       Spec({1, 16, 7, 37}, {16, 16, 1, 5}, Act::ReLU).res().view().small(),
       Spec({2, 24, 9, 20}, {17, 24, 5, 1}, Act::Sigmoid),
       Spec({1, 20, 6, 33}, {32, 20, 1, 1}, Act::GELU).res(),
       Spec({1, 64, 40, 64}, {16, 64, 1, 15}),
+      Spec({1, 160, 180, 37}, {16, 160, 1, 15}, Act::ReLU),
       Spec({1, 16, 3, 6, 40}, {16, 16, 1, 1, 15}, Act::GELU).res().view(),
       Spec({2, 16, 6, 5, 7}, {20, 16, 5, 1, 1}, Act::Tanh).small(),
       Spec({1, 3, 5, 19}, {5, 3, 1, 5}).res().force(plan(P::Gemm, 16, 6, 1, 1)).small(),
+      // Stride 2 (the encoders' downsampling): odd sizes and partial blocks at row ends,
+      // the padding at every edge, views and a residual, two passes over 240 channels
+      // of 3×3 taps, a 1×1 one, and a forced plan of few channels.
+      Spec({1, 16, 13, 37}, {24, 16, 3, 3}, Act::ReLU).s(2).res().view().small(),
+      Spec({2, 20, 18, 71}, {16, 20, 3, 3}, Act::GELU).s(2),
+      Spec({1, 240, 9, 140}, {17, 240, 3, 3}).s(2),
+      Spec({1, 32, 11, 66}, {48, 32, 1, 1}).s(2).res(),
+      Spec({1, 5, 9, 21}, {7, 5, 3, 3}).s(2).force(plan(P::Gemm, 16, 6, 1, 1)).small(),
       // 3-D: the GRU's separable kernels, the flow head's 3×3×3, a pointwise one.
       Spec({1, 5, 3, 5, 45}, {7, 5, 1, 1, 15}, Act::GELU),
       Spec({2, 8, 4, 6, 13}, {4, 8, 1, 1, 5}, Act::Sigmoid),

@@ -4,10 +4,10 @@
 
 namespace bidacl::ops {
 
-ocl::Kernel panelProducts(ocl::Runtime& rt, int ob, int kt, Act act, bool residual, bool im2col) {
+ocl::Kernel panelProducts(ocl::Runtime& rt, int ob, int kt, Act act, bool residual, PanelLayout layout) {
   return rt.kernel("conv_panels", "panel_products",
                    epilogueOptions(act, residual) + " -DOB=" + std::to_string(ob) +
-                       " -DKT=" + std::to_string(kt) + " -DIM2COL=" + (im2col ? "1" : "0"));
+                       " -DKT=" + std::to_string(kt) + " -DLAYOUT=" + std::to_string(static_cast<int>(layout)));
 }
 
 }  // namespace bidacl::ops

@@ -6,11 +6,16 @@
 
 namespace bidacl::ops {
 
+// How panels hold their inputs (kernels/conv_panels.cl, LAYOUT): Winograd-transformed
+// tiles with taps over frames, im2col's copy of every tap, or one row segment per
+// block that a kernel of one row reads at each of its taps.
+enum class PanelLayout { Winograd = 0, Im2col = 1, RowSegments = 2 };
+
 // The matrix products over packed panels (kernels/conv_panels.cl), shared by the
 // Winograd path and the im2col path of CPU convolutions: ob output channels × 16
-// lanes per work-item, kt taps over the panels' frames, or (im2col) kt taps within
-// the panels, summed into an image with the bias, the residual and act.
-ocl::Kernel panelProducts(ocl::Runtime& rt, int ob, int kt, Act act, bool residual, bool im2col);
+// lanes per work-item, kt taps over the panels' frames (Winograd) or within them,
+// summed into an image with the bias, the residual and act.
+ocl::Kernel panelProducts(ocl::Runtime& rt, int ob, int kt, Act act, bool residual, PanelLayout layout);
 
 // The scratch of one chunk of panels (and products), in floats: a chunk's values are
 // still in the last-level cache when the next stage reads them, and one size for

@@ -98,8 +98,13 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, CpuPaths 
     return p;
   }
   // Measured on AVX2 only (1×5, 5×1, 1×1 and 1×15 layers of 128–384 channels:
-  // 1.2–1.9× the direct kernel); AVX-512 keeps the direct plans measured there.
-  if (paths.gemm && wide && gemm::eligible(s) && avx2) {
+  // 1.2–1.9× the direct kernel; the encoders' stride-2 3×3 and 1×1 layers of 64–128
+  // channels: 1.5–1.7×); AVX-512 keeps the direct plans measured there. Strided ones
+  // from 64 channels: IGEV's 32→48 stem, a fraction of a millisecond either way, meets
+  // its golden with the direct kernel's order of summation (8e-5 of the bar 1e-4) and
+  // not with im2col's (1.08e-4).
+  const bool strided = s.sh > 1 || s.sw > 1;
+  if (paths.gemm && wide && gemm::eligible(s) && avx2 && (!strided || s.inChannels >= 64)) {
     p.path = ConvPlan::Path::Gemm;
     p.ob = productBlock;
     p.rb = 1;

@@ -75,7 +75,7 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
   // The staged input row: every block of 16 tiles reads 68 columns from 4·(its first tile).
   const int segw = roundUp(std::max(64 * nblk + 4, l.xi.w + g.pw), 16);
   auto input = rt.kernel("conv_winograd", "winograd_input", epilogueOptions(Act::None, false) + " -DSEGW=" + std::to_string(segw));
-  auto products = panelProducts(rt, p.ob, kt, Act::None, false, false);
+  auto products = panelProducts(rt, p.ob, kt, Act::None, false, PanelLayout::Winograd);
   auto output = rt.kernel("conv_winograd", "winograd_output", epilogueOptions(act, l.res != nullptr));
   const ocl::Tensor& r = l.res ? *l.res : l.bias;
   const cl_int nob = (O + p.ob - 1) / p.ob;
