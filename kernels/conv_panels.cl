@@ -7,7 +7,10 @@
 //   2, row segments, for a kernel of one row (1×KT): v[(b·C + c)·SEG + j], the SEG =
 //      16 + KT − 1 inputs of one row that the block's 16 pixels and KT taps read, tap
 //      kt at j = kt + lane. KT times fewer values to write and to read than im2col
-//      (15 for BiDAStereo's 1×1×15 GRU convs), so a block's panel stays in L1/L2.
+//      (15 for BiDAStereo's 1×1×15 GRU convs), so a block's panel stays in L1/L2;
+//   3, column strips, for a kernel of one column (KT×1): the blocks of STRIP rows and
+//      16 columns share v[((s·C + c)·(STRIP + KT − 1) + i)·16 + lane], the STRIP + KT − 1
+//      input rows i of strip s; row r's tap kt reads row r + kt.
 // Read as one stream per work-item, a panel stays in cache for the next work-item. The
 // tensors' own channel planes are H·W apart, often a power of two: a work-item that
 // walks C channels of a plane then hits one cache set C times and loses its input
@@ -33,6 +36,10 @@
 #define LAYOUT 0
 #endif
 #define SEG (16 + KT - 1)
+#ifndef STRIP
+#define STRIP 16
+#endif
+#define STRIP_ROWS (STRIP + KT - 1)
 #ifndef HAS_RES
 #define HAS_RES 0
 #endif
@@ -47,11 +54,12 @@ DEFINE_ACTIVATE(float16)
 // (zeros past O) and the panels hold its channels c0 … c0+C−1; blocks: panels per
 // frame; inFrames = outFrames + KT − 1.
 // LAYOUT 0 stores the sums at m[((ξ·O + o)·outFrames + f)·blocks·16 + 16·b + lane].
-// LAYOUT 1 and 2 (one item, one frame, taps in the panels) sum into image (n, t) of
-// oi: the first chunk of channels adds the bias, later ones what is there, the last
+// LAYOUT 1, 2 and 3 (one item, one frame, taps in the panels) sum into image (n, t)
+// of oi: the first chunk of channels adds the bias, later ones what is there, the last
 // one the residual and the activation. Block b0 + b holds pixels 16·(b0 + b) + lane
-// (< pixels, rows contiguous) in layout 1, and columns 16·j + lane (< oi.w) of row i
-// in layout 2, b0 + b = i·⌈oi.w/16⌉ + j.
+// (< pixels, rows contiguous) in layout 1; columns 16·j + lane (< oi.w) of row i in
+// layout 2, b0 + b = i·⌈oi.w/16⌉ + j; and in layout 3 the same columns of row
+// STRIP·g + r (< oi.h), b0 + b = (g·⌈oi.w/16⌉ + j)·STRIP + r.
 __kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, int c0, int O, int blocks,
                              int inFrames, int outFrames, CTENSOR(bias), CTENSOR(res), int res_ns, conv_images oi,
                              int n, int t, int b0, int first, int last) {
@@ -63,6 +71,9 @@ __kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, i
 #elif LAYOUT == 2
   const __global float* vp = PTR(v) + b * C * SEG;
 #define PANEL_AT(c, kt) (vp + (c) * SEG + (kt))
+#elif LAYOUT == 3
+  const __global float* vp = PTR(v) + ((b / STRIP) * C * STRIP_ROWS + b % STRIP) * 16;
+#define PANEL_AT(c, kt) (vp + ((c) * STRIP_ROWS + (kt)) * 16)
 #else
   const int panel = C * 16, frame = blocks * panel;
   const __global float* vp = PTR(v) + (xi * inFrames + f) * frame + b * panel;
@@ -91,9 +102,13 @@ __kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, i
 #if LAYOUT
 #if LAYOUT == 1
   const int p = 16 * (b0 + b), count = min(16, oi.h * oi.w - p);
-#else
+#elif LAYOUT == 2
   const int rowBlocks = (oi.w + 15) / 16, x0 = 16 * ((b0 + b) % rowBlocks);
   const int p = (b0 + b) / rowBlocks * oi.w + x0, count = min(16, oi.w - x0);
+#else
+  const int rowBlocks = (oi.w + 15) / 16, strip = (b0 + b) / STRIP, x0 = 16 * (strip % rowBlocks);
+  const int y = strip / rowBlocks * STRIP + (b0 + b) % STRIP;
+  const int p = y * oi.w + x0, count = y < oi.h ? min(16, oi.w - x0) : 0;
 #endif
 #pragma unroll
   for (int o = 0; o < OB; ++o) {
@@ -218,5 +233,26 @@ __kernel void pack_segments(CTENSOR(x), conv_images xi, conv_images oi, conv_geo
     } else {
       for (int i = 0; i < ROW_SEG; ++i) out[i] = xs + i >= 0 && xs + i < xi.w ? row[xs + i] : 0.0f;
     }
+  }
+}
+
+// Column strips (LAYOUT 3 of panel_products, a kernel of one column: KW = 1, KT = KH
+// taps): one work-item per (input channel c0 + c, strip b0/STRIP + s), the STRIP + KH − 1
+// input rows from STRIP·g − ph on, columns 16·j − pw …, zeros outside.
+__kernel void pack_strips(CTENSOR(x), conv_images xi, conv_images oi, conv_geometry g, TENSOR(v), int c0, int C,
+                          int n, int t, int b0, int blocks) {
+  const int c = get_global_id(0), s = get_global_id(1), rowBlocks = (oi.w + 15) / 16;
+  const int strip = b0 / STRIP + s, y0 = strip / rowBlocks * STRIP - g.ph, xs = 16 * (strip % rowBlocks) - g.pw;
+  const __global float* xc = PTR(x) + n * xi.ns + (c0 + c) * xi.cs + t * xi.ts;
+  __global float* out = PTR(v) + (s * C + c) * (STRIP + KH - 1) * 16;
+  for (int i = 0; i < STRIP + KH - 1; ++i, out += 16) {
+    const int yi = y0 + i;
+    const __global float* row = xc + yi * xi.w;
+    if (yi >= 0 && yi < xi.h && xs >= 0 && xs + 16 <= xi.w) {
+      vstore16(vload16(0, row + xs), 0, out);
+      continue;
+    }
+    for (int l = 0; l < 16; ++l)
+      out[l] = yi >= 0 && yi < xi.h && xs + l >= 0 && xs + l < xi.w ? row[xs + l] : 0.0f;
   }
 }
