@@ -144,12 +144,15 @@ std::vector<OpCase> convCases() {
       // with ≥ 16 channels on AVX2; row segments for a row): partial blocks across rows,
       // views, a residual, output channels that do not fill a block, several chunks of
       // panels, several passes over channels with chunks of row segments, column strips
-      // cut at the last rows and columns, in passes and chunks, 3-D kernels folded onto
-      // rows and onto frames, and a forced plan of few channels.
+      // cut at the last rows and columns, in passes and chunks, and of one row (one
+      // frame), 3-D kernels folded onto rows and onto frames, and a forced plan of few
+      // channels.
       Spec({1, 16, 7, 37}, {16, 16, 1, 5}, Act::ReLU).res().view().small(),
       Spec({2, 24, 9, 20}, {17, 24, 5, 1}, Act::Sigmoid),
       Spec({1, 32, 37, 21}, {16, 32, 5, 1}, Act::ReLU).res().view(),
       Spec({1, 420, 20, 144}, {16, 420, 5, 1}),
+      Spec({1, 16, 1, 40}, {16, 16, 5, 1}, Act::Tanh).small(),
+      Spec({1, 16, 1, 4, 40}, {16, 16, 5, 1, 1}, Act::ReLU),
       Spec({1, 20, 6, 33}, {32, 20, 1, 1}, Act::GELU).res(),
       Spec({1, 64, 40, 64}, {16, 64, 1, 15}),
       Spec({1, 160, 180, 37}, {16, 160, 1, 15}, Act::ReLU),

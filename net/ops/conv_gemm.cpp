@@ -77,7 +77,8 @@ bool eligible(const ConvShape& s) {
       for (cl_int b0 = 0; b0 < pl.blocks; b0 += chunk)
         for (cl_int c0 = 0; c0 < C; c0 += pl.channels) {
           const cl_int nb = std::min(chunk, pl.blocks - b0), nc = std::min(pl.channels, C - c0);
-          const cl_int items = pl.unit > 1 ? nb / pl.unit : (nb + kPackBlocks - 1) / kPackBlocks;
+          const cl_int items =
+              pl.layout == PanelLayout::ColumnStrips ? nb / pl.unit : (nb + kPackBlocks - 1) / kPackBlocks;
           pack.launch(q, ocl::Range(nc, items), ocl::Range(1, 1), first, l.x, l.xi, l.oi, g, panels, c0, nc, n, t, b0,
                       nb);
           first.clear();
