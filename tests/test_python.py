@@ -208,8 +208,11 @@ class Errors(unittest.TestCase):
         bad[1, 3, 4, 0] = np.nan
         with self.assertRaisesRegex(ValueError, "left: frame 1 holds nan; images are RGB on the uint8 scale"):
             bidacl.run(bad, right)
-        negative = -np.ones((2, 32, 64), np.float32)
-        with self.assertRaisesRegex(RuntimeError, "disparity frame 0: holds negative disparities"):
+        # One bad frame: with several, the frames' reads run in parallel and the error
+        # names whichever fails first.
+        negative = np.ones((2, 32, 64), np.float32)
+        negative[1] = -1
+        with self.assertRaisesRegex(RuntimeError, "disparity frame 1: holds negative disparities"):
             bidacl.stabilize(left, negative, window=3, deterministic_weights=True)
 
     def test_a_callback_that_raises_stops_the_run(self):
