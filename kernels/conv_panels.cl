@@ -17,8 +17,9 @@
 // before its neighbours can reuse it (measured: a 1×1 conv of 324 channels runs 1.5×
 // faster at 31×64 than at 32×64).
 //
-// pack_panels writes the im2col panels, pack_segments the row segments;
-// kernels/conv_winograd.cl's input transform writes the Winograd path's.
+// pack_panels writes the im2col panels, pack_segments the row segments, pack_strips
+// the column strips; kernels/conv_winograd.cl's input transform writes the Winograd
+// path's.
 
 #ifndef OB
 #define OB 6
@@ -170,6 +171,11 @@ __kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, i
   shuffle2(vload16(0, (s) + (kx)), vload16(0, (s) + (kx) + 16),                                \
            (uint16)(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30))
 #endif
+// Input (y, x) of the channel plane xc, zero outside it (the padding).
+inline float input_at(const __global float* xc, conv_images xi, int y, int x) {
+  return y >= 0 && y < xi.h && x >= 0 && x < xi.w ? xc[y * xi.w + x] : 0.0f;
+}
+
 inline void pack_block(const __global float* xc, conv_images xi, conv_images oi, conv_geometry g,
                        __global float* dst, int p) {
   const int y = p / oi.w, x = p % oi.w, xs = SW * x - g.pw;
@@ -178,17 +184,13 @@ inline void pack_block(const __global float* xc, conv_images xi, conv_images oi,
     const int yi = SH * y + ky - g.ph;
     __global float* out = dst + ky * KW * 16;
     if (x + 16 <= oi.w) {
-      const bool rowIn = yi >= 0 && yi < xi.h;
-      if (rowIn && xs >= 0 && xs + STRIDED_SEG <= xi.w) {
+      if (yi >= 0 && yi < xi.h && xs >= 0 && xs + STRIDED_SEG <= xi.w) {
 #pragma unroll
         for (int kx = 0; kx < KW; ++kx) vstore16(TAP16(xc + yi * xi.w + xs, kx), 0, out + kx * 16);
         continue;
       }
       float seg[STRIDED_SEG];
-      for (int i = 0; i < STRIDED_SEG; ++i) {
-        const int xq = xs + i;
-        seg[i] = rowIn && xq >= 0 && xq < xi.w ? xc[yi * xi.w + xq] : 0.0f;
-      }
+      for (int i = 0; i < STRIDED_SEG; ++i) seg[i] = input_at(xc, xi, yi, xs + i);
 #pragma unroll
       for (int kx = 0; kx < KW; ++kx) vstore16(TAP16(seg, kx), 0, out + kx * 16);
       continue;
@@ -198,8 +200,7 @@ inline void pack_block(const __global float* xc, conv_images xi, conv_images oi,
       lanes16 l;
       for (int i = 0; i < 16; ++i) {
         const int q = p + i, yq = SH * (q / oi.w) + ky - g.ph, xq = SW * (q % oi.w) + kx - g.pw;
-        const bool in = q < oi.h * oi.w && yq >= 0 && yq < xi.h && xq >= 0 && xq < xi.w;
-        l.s[i] = in ? xc[yq * xi.w + xq] : 0.0f;
+        l.s[i] = q < oi.h * oi.w ? input_at(xc, xi, yq, xq) : 0.0f;
       }
       vstore16(l.v, 0, out + kx * 16);
     }
@@ -223,15 +224,13 @@ __kernel void pack_segments(CTENSOR(x), conv_images xi, conv_images oi, conv_geo
   const __global float* xc = PTR(x) + n * xi.ns + (c0 + c) * xi.cs + t * xi.ts;
   for (int b = first; b < min(blocks, first + PACK_BLOCKS); ++b) {
     const int yi = (b0 + b) / rowBlocks - g.ph, xs = 16 * ((b0 + b) % rowBlocks) - g.pw;
-    const __global float* row = xc + yi * xi.w;
     __global float* out = PTR(v) + (b * C + c) * ROW_SEG;
-    if (yi < 0 || yi >= xi.h) {
-      for (int i = 0; i < ROW_SEG; ++i) out[i] = 0.0f;
-    } else if (xs >= 0 && xs + ROW_SEG <= xi.w) {
+    if (yi >= 0 && yi < xi.h && xs >= 0 && xs + ROW_SEG <= xi.w) {
+      const __global float* row = xc + yi * xi.w;
       vstore16(vload16(0, row + xs), 0, out);
       for (int i = 16; i < ROW_SEG; ++i) out[i] = row[xs + i];
     } else {
-      for (int i = 0; i < ROW_SEG; ++i) out[i] = xs + i >= 0 && xs + i < xi.w ? row[xs + i] : 0.0f;
+      for (int i = 0; i < ROW_SEG; ++i) out[i] = input_at(xc, xi, yi, xs + i);
     }
   }
 }
@@ -247,12 +246,10 @@ __kernel void pack_strips(CTENSOR(x), conv_images xi, conv_images oi, conv_geome
   __global float* out = PTR(v) + (s * C + c) * (STRIP + KH - 1) * 16;
   for (int i = 0; i < STRIP + KH - 1; ++i, out += 16) {
     const int yi = y0 + i;
-    const __global float* row = xc + yi * xi.w;
     if (yi >= 0 && yi < xi.h && xs >= 0 && xs + 16 <= xi.w) {
-      vstore16(vload16(0, row + xs), 0, out);
+      vstore16(vload16(0, xc + yi * xi.w + xs), 0, out);
       continue;
     }
-    for (int l = 0; l < 16; ++l)
-      out[l] = yi >= 0 && yi < xi.h && xs + l >= 0 && xs + l < xi.w ? row[xs + l] : 0.0f;
+    for (int l = 0; l < 16; ++l) out[l] = input_at(xc, xi, yi, xs + l);
   }
 }
