@@ -36,20 +36,37 @@ __kernel void avg_pool_blocks(CTENSOR(x), TENSOR(out), int h, int w, int oh, int
   }
 }
 
-// Any window, stride and padding (RAFT-Stereo's 3×3 / 2 with padding 1 on small maps):
-// work-item (ox, oy, plane), one output each.
+// Any window, stride and padding (RAFT-Stereo's 3×3 / 2 with padding 1): work-item
+// (k, oy, plane) writes outputs of a row from column block_start(k) on, 16 lanes summed
+// in the scalar order (window rows, then columns; a lane adds 0 where its column is
+// padding). One output per work-item stayed scalar on PoCL (1.8 ms for RAFT-Stereo's
+// 128 planes of 64×128, 0.4 ms this way).
+
+// row[c0 + sw·l] for lane l, 0 outside [0, w).
+inline __attribute__((always_inline)) float16 strided16(__global const float* row, int c0, int sw, int w) {
+  if (c0 >= 0 && sw == 1 && c0 + 16 <= w) return vload16(0, row + c0);
+  if (c0 >= 0 && sw == 2 && c0 + 32 <= w) return (float16)(vload16(0, row + c0).even, vload16(0, row + c0 + 16).even);
+  float t[16];
+  for (int l = 0; l < 16; ++l) {
+    const int c = c0 + sw * l;
+    t[l] = c >= 0 && c < w ? row[c] : 0.0f;
+  }
+  return vload16(0, t);
+}
+
 __kernel void avg_pool(CTENSOR(x), TENSOR(out), int h, int w, int oh, int ow, int kh, int kw, int sh, int sw, int ph,
                        int pw, int count_include_pad) {
-  const int ox = get_global_id(0), oy = get_global_id(1), q = get_global_id(2);
-  if (ox >= ow || oy >= oh) return;
+  const int oy = get_global_id(1), q = get_global_id(2);
+  if (16 * (int)get_global_id(0) >= ow || oy >= oh) return;
+  const int ox0 = block_start(get_global_id(0), ow);
   // The window in padded coordinates, then its part inside the image.
-  const int y0 = oy * sh - ph, x0 = ox * sw - pw;
-  const int y1 = min(y0 + kh, h + ph), x1 = min(x0 + kw, w + pw);
-  const int ya = max(y0, 0), xa = max(x0, 0), yb = min(y1, h), xb = min(x1, w);
+  const int y0 = oy * sh - ph, y1 = min(y0 + kh, h + ph), ya = max(y0, 0), yb = min(y1, h);
+  const int16 x0 = block_columns(ox0, ow) * sw - pw, x1 = min(x0 + kw, (int16)(w + pw));
+  const int16 xa = max(x0, (int16)0), xb = min(x1, (int16)w);
   __global const float* xp = PTR(x) + q * h * w;
-  float s = 0.0f;
+  float16 s = 0.0f;
   for (int y = ya; y < yb; ++y)
-    for (int x = xa; x < xb; ++x) s += xp[y * w + x];
-  const int count = count_include_pad ? (y1 - y0) * (x1 - x0) : (yb - ya) * (xb - xa);
-  PTR(out)[(q * oh + oy) * ow + ox] = s / (float)count;
+    for (int dx = 0; dx < kw; ++dx) s += strided16(xp + y * w, ox0 * sw - pw + dx, sw, w);
+  const int16 count = count_include_pad ? (y1 - y0) * (x1 - x0) : (yb - ya) * (xb - xa);
+  store16(s / convert_float16(count), PTR(out) + (q * oh + oy) * ow + ox0, ow - ox0);
 }

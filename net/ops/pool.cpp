@@ -38,7 +38,7 @@ ocl::Shape avgPoolShape(const ocl::Shape& in, const PoolParams& p) {
     if (blocks)
       return k.launch(q, o.grid(16), o.local(16), wait, xi, oi, cl_int(in.h), cl_int(in.w), cl_int(o.h), cl_int(o.w),
                       cl_int(p.kh), cl_int(p.kw));
-    return k.launch(q, o.grid(), o.local(), wait, xi, oi, cl_int(in.h), cl_int(in.w), cl_int(o.h), cl_int(o.w),
+    return k.launch(q, o.grid(16), o.local(16), wait, xi, oi, cl_int(in.h), cl_int(in.w), cl_int(o.h), cl_int(o.w),
                     cl_int(p.kh), cl_int(p.kw), cl_int(p.sh), cl_int(p.sw), cl_int(p.ph), cl_int(p.pw),
                     cl_int(p.countIncludePad ? 1 : 0));
   });

@@ -23,7 +23,7 @@ float axisRatio(int in, int out, bool alignCorners, float scaleFactor) {
   auto k = q.runtime->kernel("resize", "resize_bilinear");
   return forDensePlanes(x, out, [&](const Tensor& xi, const Tensor& oi) {
     const Planes in = planesOf(op, xi, "input"), o = planesOf(op, oi, "output");
-    return k.launch(q, o.grid(), o.local(), wait, xi, oi, cl_int(in.h), cl_int(in.w), cl_int(o.h), cl_int(o.w),
+    return k.launch(q, o.grid(16), o.local(16), wait, xi, oi, cl_int(in.h), cl_int(in.w), cl_int(o.h), cl_int(o.w),
                     axisRatio(in.h, o.h, alignCorners, scaleFactor), axisRatio(in.w, o.w, alignCorners, scaleFactor),
                     cl_float(alignCorners ? 0.f : 0.5f), valueScale);
   });
