@@ -86,7 +86,7 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
       for (cl_int ty0 = 0; ty0 < th; ty0 += chunk.rows) {
         const cl_int nf = std::min(chunk.frames, l.oi.t - t0), nty = std::min(chunk.rows, th - ty0);
         const cl_int in = (nf + kt - 1) * nty, out = nf * nty, blocks = nty * nblk;
-        input.launch(q, ocl::Range(C, in), ocl::Range(1, 1), first, l.x, l.xi, l.oi, g, v, n, t0 - g.pt, ty0, nty, in);
+        input.launch(q, ocl::Range(in, C), ocl::Range(1, 1), first, l.x, l.xi, l.oi, g, v, n, t0 - g.pt, ty0, nty, in);
         first.clear();
         products.launch(q, ocl::Range(nob, blocks, kPositions * nf), ocl::Range(1, 1, 1), {}, v, l.weights, m,
                         cl_int{C}, cl_int{C}, cl_int{0}, cl_int{O}, blocks, nf + kt - 1, nf, l.bias, l.bias,
