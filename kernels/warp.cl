@@ -4,39 +4,59 @@
 // common.cl). A work-item computes the taps of its pixels once and applies them to
 // many channels.
 //
-// Two kernel styles, chosen by measurement on PoCL (CPU): the 2-D warp leaves the
-// vectorisation to PoCL (its gathers were as fast as any explicit scheme, and a block of
-// 16 pixels often straddles two sample rows); the horizontal warp is explicitly
-// vectorised, 16 pixels of a row per work-item, whose taps with a smooth disparity are
-// a few shifted vector loads per channel (gather16 in common.cl), about twice as fast
-// as PoCL's gathers.
+// Both kernels are explicitly vectorised, 16 pixels of a row per work-item: with a
+// smooth flow a block's taps are a few shifted vector loads per channel and row
+// (gather16 in common.cl). PoCL left the 2-D warp scalar when it was written one pixel
+// per work-item (24 ms per launch on BiDAStereo's right features at 1/4).
 
-// The 2-D warp's work-item applies its taps to WARP_BLOCK channels, a constant, fully
-// unrolled loop: PoCL vectorises the work-group loop only around loop-free kernel
-// bodies. Grid: (W, H, N · channel blocks).
-#define WARP_BLOCK 8
+// The 2-D warp's work-item applies its taps to WARP_BLOCK channels, for parallelism
+// on few rows. Grid: (column blocks, H, N · channel blocks).
+#define WARP_BLOCK 16
+
+// The four taps of 16 lanes whose sample rows differ: scalar loads.
+inline __attribute__((always_inline)) float16 taps_per_lane(__global const float* s, int16 i00, int16 i01,
+                                                            int16 i10, int16 i11, float16 w00, float16 w01,
+                                                            float16 w10, float16 w11) {
+  int a[16], b[16], c[16], d[16];
+  float va[16], vb[16], vc[16], vd[16];
+  vstore16(i00, 0, a);
+  vstore16(i01, 0, b);
+  vstore16(i10, 0, c);
+  vstore16(i11, 0, d);
+  for (int l = 0; l < 16; ++l) va[l] = s[a[l]], vb[l] = s[b[l]], vc[l] = s[c[l]], vd[l] = s[d[l]];
+  return vload16(0, va) * w00 + vload16(0, vb) * w01 + vload16(0, vc) * w10 + vload16(0, vd) * w11;
+}
 
 // out[n] = A(x[n], flow[n mod flow_items]); flow channel 0 = x, 1 = y.
 __kernel void warp_bilinear(CTENSOR(x), int x_ns, CTENSOR(flow), int flow_ns, int flow_items,
                             TENSOR(out), int out_ns, int C, int H, int W) {
-  const int px = get_global_id(0), py = get_global_id(1);
-  const int blocks = (C + WARP_BLOCK - 1) / WARP_BLOCK;
+  const int py = get_global_id(1), blocks = (C + WARP_BLOCK - 1) / WARP_BLOCK;
   const int n = get_global_id(2) / blocks, c0 = (get_global_id(2) % blocks) * WARP_BLOCK;
-  if (px >= W) return;
-  const int plane = H * W;
-  __global const float* f = PTR(flow) + (n % flow_items) * flow_ns + py * W + px;
-  int x0, x1, y0, y1;
-  float wx0, wx1, wy0, wy1;
-  axis_taps(grid_coordinate((float)px + f[0], W), W, &x0, &x1, &wx0, &wx1);
-  axis_taps(grid_coordinate((float)py + f[plane], H), H, &y0, &y1, &wy0, &wy1);
-  const int i00 = y0 * W + x0, i01 = y0 * W + x1, i10 = y1 * W + x0, i11 = y1 * W + x1;
-  const float w00 = wx0 * wy0, w01 = wx1 * wy0, w10 = wx0 * wy1, w11 = wx1 * wy1;
+  if (16 * (int)get_global_id(0) >= W) return;
+  const int x0 = block_start(get_global_id(0), W), plane = H * W;
+  __global const float* f = PTR(flow) + (n % flow_items) * flow_ns + py * W;
+  const float16 px = convert_float16(block_columns(x0, W));
+  int16 xa, xb, ya, yb;
+  float16 wx0, wx1, wy0, wy1;
+  axis_taps16(grid_coordinate16(px + load16_clamped(f, x0, W), W), W, &xa, &xb, &wx0, &wx1);
+  axis_taps16(grid_coordinate16((float)py + load16_clamped(f + plane, x0, W), H), H, &ya, &yb, &wy0, &wy1);
+  const float16 w00 = wx0 * wy0, w01 = wx1 * wy0, w10 = wx0 * wy1, w11 = wx1 * wy1;
+  // One sample row pair for the whole block: each row is a gather16 of its columns.
+  const bool rows = all(ya == (int16)ya.s0) && all(yb == (int16)yb.s0);
+  const gather16 g = make_gather16(xa, xb, x0, W);
   __global const float* src = PTR(x) + n * x_ns + c0 * plane;
-  __global float* dst = PTR(out) + n * out_ns + c0 * plane + py * W + px;
-#pragma unroll
-  for (int k = 0; k < WARP_BLOCK; ++k) {
-    __global const float* s = src + k * plane;
-    if (c0 + k < C) dst[k * plane] = s[i00] * w00 + s[i01] * w01 + s[i10] * w10 + s[i11] * w11;
+  __global float* dst = PTR(out) + n * out_ns + c0 * plane + py * W + x0;
+  for (int k = 0; k < min(WARP_BLOCK, C - c0); ++k, src += plane, dst += plane) {
+    float16 r;
+    if (rows) {
+      float16 v00, v01, v10, v11;
+      gather16_taps(src + ya.s0 * W, &g, &v00, &v01);
+      gather16_taps(src + yb.s0 * W, &g, &v10, &v11);
+      r = v00 * w00 + v01 * w01 + v10 * w10 + v11 * w11;
+    } else {
+      r = taps_per_lane(src, ya * W + xa, ya * W + xb, yb * W + xa, yb * W + xb, w00, w01, w10, w11);
+    }
+    store16(r, dst, W - x0);
   }
 }
 
@@ -45,8 +65,9 @@ __kernel void warp_bilinear(CTENSOR(x), int x_ns, CTENSOR(flow), int flow_ns, in
 // ulp-sized weight on the next row), so only the two horizontal taps remain.
 __kernel void warp_horizontal(CTENSOR(x), int x_ns, CTENSOR(disp), int disp_ns, int disp_items,
                               TENSOR(out), int out_ns, int C, int H, int W) {
-  const int x0 = block_start(get_global_id(0), W), py = get_global_id(1), n = get_global_id(2);
-  const int plane = H * W;
+  const int py = get_global_id(1), n = get_global_id(2);
+  if (16 * (int)get_global_id(0) >= W) return;
+  const int x0 = block_start(get_global_id(0), W), plane = H * W;
   const float16 d = load16_clamped(PTR(disp) + (n % disp_items) * disp_ns + py * W, x0, W);
   int16 xa, xb;
   float16 w0, w1;

@@ -53,6 +53,12 @@ std::vector<OpCase> warpCases() {
                              smooth({2, 2, 9, 77}, offset, 0.1f, 0.3f), output({4, 5, 9, 77}), true));
   cases.push_back(
       warpCase(false, "smooth flow", input({2, 3, 21, 45}), smooth({2, 2, 21, 45}, 10.f, 0.2f, 0.5f), output({2, 3, 21, 45}), true));
+  // Blocks whose 16 pixels sample one pair of rows (the 2-D warp's shifted-load path):
+  // uniform flows, some leaving the image, and gently sloped ones over 20 channels (two
+  // channel blocks).
+  for (float slope : {0.f, 0.02f})
+    cases.push_back(warpCase(false, "row-aligned flow, slope " + std::to_string(slope), input({2, 20, 13, 50}),
+                             smooth({2, 2, 13, 50}, 12.f, slope, 0.f), output({2, 20, 13, 50}), true));
   // Views everywhere: x = channels 1..3 of 6, flow = channels 2..3 of 5, out = channels
   // 4..6 of 9 (the untouched channels of out's parent must keep their values).
   for (bool horizontal : {false, true})

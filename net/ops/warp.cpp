@@ -8,8 +8,8 @@
 namespace bidacl::ops {
 namespace {
 
-constexpr int kChannelBlock = 8;  // WARP_BLOCK of kernels/warp.cl
-constexpr int kPixelBlock = 16;   // pixels per work-item of warp_horizontal
+constexpr int kChannelBlock = 16;  // WARP_BLOCK of kernels/warp.cl
+constexpr int kPixelBlock = 16;    // pixels per work-item of both kernels
 
 ::cl::Event launchWarp(const char* op, const char* kernel, bool horizontal, Queue& q, const Tensor& x,
                        const Tensor& flow, const Tensor& out, const Events& wait) {
@@ -25,16 +25,15 @@ constexpr int kPixelBlock = 16;   // pixels per work-item of warp_horizontal
           "flow batch " + std::to_string(fd.n) + " does not divide x batch " + std::to_string(xd.n));
   requireNoOverlap(op, x, out, "x");
   auto k = q.runtime->kernel("warp", kernel);
-  if (horizontal) {
-    const int blocks = (xd.w + kPixelBlock - 1) / kPixelBlock;
-    return k.launch(q, ocl::Range(blocks, xd.h, xd.n), ocl::Range(std::min(blocks, 4), 1, 1), wait, x, strideArg(x, op),
-                    flow, strideArg(flow, op), cl_int(fd.n), out, strideArg(out, op), cl_int(xd.c), cl_int(xd.h),
-                    cl_int(xd.w));
-  }
-  const int blocks = (xd.c + kChannelBlock - 1) / kChannelBlock;
-  return k.launch(q, ocl::Range(xd.w, xd.h, size_t(xd.n) * blocks), ocl::Range(rowLocal(xd.w), 1, 1), wait, x,
-                  strideArg(x, op), flow, strideArg(flow, op), cl_int(fd.n), out, strideArg(out, op), cl_int(xd.c),
-                  cl_int(xd.h), cl_int(xd.w));
+  const int blocks = (xd.w + kPixelBlock - 1) / kPixelBlock;
+  const ocl::Range local(std::min(blocks, 4), 1, 1);
+  if (horizontal)
+    return k.launch(q, ocl::Range(blocks, xd.h, xd.n), local, wait, x, strideArg(x, op), flow, strideArg(flow, op),
+                    cl_int(fd.n), out, strideArg(out, op), cl_int(xd.c), cl_int(xd.h), cl_int(xd.w));
+  const int channelBlocks = (xd.c + kChannelBlock - 1) / kChannelBlock;
+  return k.launch(q, ocl::Range(blocks, xd.h, size_t(xd.n) * channelBlocks), local, wait, x, strideArg(x, op), flow,
+                  strideArg(flow, op), cl_int(fd.n), out, strideArg(out, op), cl_int(xd.c), cl_int(xd.h),
+                  cl_int(xd.w));
 }
 
 }  // namespace
