@@ -4,8 +4,10 @@
 //   geo:  G_i[c] along the disparity axis at d/2^i + k (GEO_C channels, channel c·TAPS + k)
 //   corr: C_i[y][x] along the right-image columns at x/2^i − d/2^i + k
 // both linear with grid_sample's align_corners=True round trip and zeros outside;
-// output channels per level [geo GEO_C·TAPS, corr TAPS]. Loop-free body (all unrolled)
-// so PoCL vectorises across x. Grid: (w, h, N).
+// output channels per level [geo GEO_C·TAPS, corr TAPS]. Work-item (block of 16
+// columns from block_start, y, n), explicitly vectorised (PoCL left the one-pixel form
+// scalar): with a smooth disparity a block's geo taps lie on a few disparity planes,
+// each one vector load per channel. Grid: (⌈w/16⌉, h, N).
 #ifndef RADIUS
 #define RADIUS 4
 #endif
@@ -14,35 +16,66 @@
 #endif
 #define TAPS (2 * RADIUS + 1)
 
-inline float sample_line(__global const float* v, long step, float s, int size) {
-  int i0, i1;
-  float w0, w1;
-  axis_taps(grid_coordinate(s, size), size, &i0, &i1, &w0, &w1);
-  return v[i0 * step] * w0 + v[i1 * step] * w1;
+// Lane l of plane i0.l and of plane i1.l at column g + col.l, from a channel's planes
+// `plane` apart: blended vector loads of the few planes a smooth disparity touches
+// (when the 16 columns are consecutive, a row of at least 16), else lane by lane.
+inline __attribute__((always_inline)) void plane_taps16(__global const float* g, int plane, int16 i0, int16 i1,
+                                                        int16 col, bool vectors, float16* v0, float16* v1) {
+  const int lo = hmin16(i0), hi = hmax16(i1);
+  if (vectors && hi - lo < 4) {
+    for (int j = lo; j <= hi; ++j) {
+      const float16 v = vload16(0, g + j * plane);
+      *v0 = select(*v0, v, i0 == j);
+      *v1 = select(*v1, v, i1 == j);
+    }
+    return;
+  }
+  int a[16], b[16];
+  float t0[16], t1[16];
+  vstore16(i0 * plane + col, 0, a);
+  vstore16(i1 * plane + col, 0, b);
+  for (int l = 0; l < 16; ++l) t0[l] = g[a[l]], t1[l] = g[b[l]];
+  *v0 = vload16(0, t0);
+  *v1 = vload16(0, t1);
+}
+
+// The corr taps: lane l samples row col.l, rows `wl` apart, at s.l.
+inline __attribute__((always_inline)) float16 row_samples16(__global const float* cr, int wl, int16 col, float16 s) {
+  int16 i0, i1;
+  float16 w0, w1;
+  axis_taps16(grid_coordinate16(s, wl), wl, &i0, &i1, &w0, &w1);
+  int a[16], b[16];
+  float t0[16], t1[16];
+  vstore16(col * wl + i0, 0, a);
+  vstore16(col * wl + i1, 0, b);
+  for (int l = 0; l < 16; ++l) t0[l] = cr[a[l]], t1[l] = cr[b[l]];
+  return vload16(0, t0) * w0 + vload16(0, t1) * w1;
 }
 
 // One level: geo (N, GEO_C, Dl, h, w) dense, corr (N, h, w, wl) dense.
 __kernel void geo_lookup(CTENSOR(geo), int Dl, CTENSOR(corr), int wl, CTENSOR(disp), int disp_ns, TENSOR(out),
                          int out_ns, int h, int w, int level) {
-  const int x = get_global_id(0), y = get_global_id(1), n = get_global_id(2);
-  if (x >= w) return;
-  const int plane = h * w;
+  const int y = get_global_id(1), n = get_global_id(2);
+  if (16 * (int)get_global_id(0) >= w) return;
+  const int x0 = block_start(get_global_id(0), w), plane = h * w;
   const float scale = (float)(1 << level);
-  const float d = PTR(disp)[n * disp_ns + y * w + x] / scale;
-  const float q0 = (float)x / scale - d;
-  __global float* o = PTR(out) + n * out_ns + level * (GEO_C + 1) * TAPS * plane + y * w + x;
-  __global const float* g = PTR(geo) + (long)n * GEO_C * Dl * plane + y * w + x;
-  __global const float* cr = PTR(corr) + (((long)n * h + y) * w + x) * wl;
-#pragma unroll
+  const int16 col = block_columns(x0, w) - x0;  // lanes past a row narrower than 16: its last column
+  const float16 d = load16_clamped(PTR(disp) + n * disp_ns + y * w, x0, w) / scale;
+  const float16 q0 = convert_float16(x0 + col) / scale - d;
+  __global float* o = PTR(out) + n * out_ns + level * (GEO_C + 1) * TAPS * plane + y * w + x0;
+  __global const float* g = PTR(geo) + n * GEO_C * Dl * plane + y * w + x0;
+  __global const float* cr = PTR(corr) + ((n * h + y) * w + x0) * wl;
+  const int count = w - x0;
+  const bool vectors = w >= 16;
   for (int k = 0; k < TAPS; ++k) {
-    int i0, i1;
-    float w0, w1;
-    axis_taps(grid_coordinate((float)(k - RADIUS) + d, Dl), Dl, &i0, &i1, &w0, &w1);
-#pragma unroll
+    int16 i0, i1;
+    float16 w0, w1;
+    axis_taps16(grid_coordinate16((float)(k - RADIUS) + d, Dl), Dl, &i0, &i1, &w0, &w1);
     for (int c = 0; c < GEO_C; ++c) {
-      __global const float* gc = g + (long)c * Dl * plane;
-      o[(c * TAPS + k) * plane] = gc[(long)i0 * plane] * w0 + gc[(long)i1 * plane] * w1;
+      float16 v0 = 0.0f, v1 = 0.0f;
+      plane_taps16(g + c * Dl * plane, plane, i0, i1, col, vectors, &v0, &v1);
+      store16(v0 * w0 + v1 * w1, o + (c * TAPS + k) * plane, count);
     }
-    o[(GEO_C * TAPS + k) * plane] = sample_line(cr, 1, q0 + (float)(k - RADIUS), wl);
+    store16(row_samples16(cr, wl, col, q0 + (float)(k - RADIUS)), o + (GEO_C * TAPS + k) * plane, count);
   }
 }

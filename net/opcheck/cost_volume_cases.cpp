@@ -45,17 +45,22 @@ std::vector<OpCase> costVolumeCases() {
   struct Geo {
     ocl::Shape volume;  // (N, C, D, h, w)
     int64_t features;
+    float slope, noise;  // of the disparity field
   };
   // Disparities over the whole range and beyond it (taps off both ends of both signals);
-  // odd D and w exercise the floor of the pooled level.
-  for (const Geo& s : std::vector<Geo>{{{1, 8, 32, 6, 40}, 24}, {{2, 3, 17, 3, 9}, 5}}) {
+  // odd D and w exercise the floor of the pooled level; a smooth field takes the
+  // vectorised path of blocks that touch few disparity planes.
+  for (const Geo& s : std::vector<Geo>{
+           {{1, 8, 32, 6, 40}, 24, 0.8f, 1.5f}, {{2, 3, 17, 3, 9}, 5, 0.8f, 1.5f}, {{1, 8, 32, 5, 70}, 16, 0.05f, 0.f}}) {
     const int64_t n = s.volume[0], h = s.volume[3], w = s.volume[4];
     const ocl::Shape disp = {n, 1, h, w};
     const float offset = static_cast<float>(s.volume[2]) / 2;
     const int64_t channels = 2 * 9 * (s.volume[1] + 1);
-    cases.push_back({"geoEncodingLookup", "volume " + ocl::shapeString(s.volume) + " features " + std::to_string(s.features),
+    cases.push_back({"geoEncodingLookup", "volume " + ocl::shapeString(s.volume) + " features " + std::to_string(s.features) + (s.noise > 0 ? "" : " smooth"),
                      {input(s.volume, -0.1f, 0.1f), features({n, s.features, h, w}), features({n, s.features, h, w}),
-                      derived([disp, offset](std::mt19937& rng, const Hosts&) { return smoothField(rng, disp, offset, 0.8f, 1.5f); })},
+                      derived([disp, offset, s](std::mt19937& rng, const Hosts&) {
+                        return smoothField(rng, disp, offset, s.slope, s.noise);
+                      })},
                      {output({n, channels, h, w}).view(1, 1)},
                      [](DeviceIo& io) {
                        const auto pyr = ops::geoEncodingPyramid(io.q, io.in[0], io.in[1], io.in[2], 2);
