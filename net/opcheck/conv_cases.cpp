@@ -185,11 +185,11 @@ std::vector<OpCase> convCases() {
   for (const Spec& s : specs) cases.push_back(convCase(s.x.size() == 5 ? "Conv3d" : "Conv2d", describe(s), s));
   cases.push_back(foldCase());
   // IGEV's: spx heads 2-D 64→9 with bias, hourglass 3-D 48→32, 16→8 (and one width, odd
-  // channel counts, views).
+  // channel counts, views; rows of several 8-input blocks and a partial one).
   const std::vector<TransposeSpec> transposed = {
       {{1, 64, 5, 7}, 9, Act::None, true, false},       {{2, 6, 1, 1}, 3, Act::LeakyReLU001, false, true},
       {{1, 8, 3, 4, 5}, 16, Act::LeakyReLU001, false, false}, {{1, 5, 2, 3, 17}, 11, Act::None, true, true},
-      {{2, 3, 1, 1, 1}, 2, Act::ReLU, true, false}};
+      {{2, 3, 1, 1, 1}, 2, Act::ReLU, true, false},      {{1, 16, 3, 41}, 5, Act::None, true, false}};
   for (const auto& t : transposed) {
     std::string name = "x" + ocl::shapeString(t.x) + " O" + std::to_string(t.outChannels);
     if (t.act != Act::None) name += " act" + std::to_string(static_cast<int>(t.act));

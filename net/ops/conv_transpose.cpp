@@ -5,7 +5,7 @@
 
 namespace bidacl::ops {
 namespace {
-constexpr int kOb = 8;  // OB of kernels/conv_transpose.cl
+constexpr int kOb = 2;  // OB of kernels/conv_transpose.cl
 const char* kOp = "ConvTranspose2x";
 
 const ref::HostTensor& checked(const ref::HostTensor& w) {
@@ -74,9 +74,7 @@ ocl::Shape ConvTranspose2x::outputShape(const ocl::Shape& in) const {
   const int nob = (out_ + kOb - 1) / kOb, To = is3d ? 2 * T : 1;
   auto k = q.runtime->kernel("conv_transpose", "conv_transpose_x2",
                              actOption(act) + " -DKT=" + std::string(is3d ? "4" : "1"));
-  size_t local = 1;
-  while (local < 16 && local < static_cast<size_t>(W)) local *= 2;
-  return k.launch(q, ocl::Range(W, 2 * H, static_cast<size_t>(n) * To * nob), ocl::Range(local, 1, 1), wait, x,
+  return k.launch(q, ocl::Range((W + 7) / 8, 2 * H, static_cast<size_t>(n) * To * nob), ocl::Range(1, 1, 1), wait, x,
                   asInt(x.batchStride(), kOp), cl_int(in_), cl_int(T), cl_int(H), cl_int(W), weight_, bias_, out,
                   asInt(out.batchStride(), kOp), cl_int(out_), cl_int(nob));
 }
