@@ -206,6 +206,21 @@ inline __attribute__((always_inline)) void gather16_taps(__global const float* r
   }
 }
 
+// Linear samples (grid_sample's round trip, zeros outside) of 16 rows of `wl` values,
+// rows `wl` apart: lane l samples row col.l at s.l (the correlation rows of RAFT-Stereo's
+// and IGEV-Stereo's lookups, one row per pixel).
+inline __attribute__((always_inline)) float16 row_samples16(__global const float* cr, int wl, int16 col, float16 s) {
+  int16 i0, i1;
+  float16 w0, w1;
+  axis_taps16(grid_coordinate16(s, wl), wl, &i0, &i1, &w0, &w1);
+  int a[16], b[16];
+  float t0[16], t1[16];
+  vstore16(col * wl + i0, 0, a);
+  vstore16(col * wl + i1, 0, b);
+  for (int l = 0; l < 16; ++l) t0[l] = cr[a[l]], t1[l] = cr[b[l]];
+  return vload16(0, t0) * w0 + vload16(0, t1) * w1;
+}
+
 // The first column of block `b` of a row of W pixels: blocks of 16 from the left, the
 // last one moved left to end at the row's end (it overlaps its neighbour, whose values
 // it recomputes identically), so no block straddles the end when W ≥ 16.

@@ -207,20 +207,19 @@ __kernel void corr_lookup_features(CTENSOR(f1), CTENSOR(f2), CTENSOR(flow), int 
 
 // RAFT-Stereo's lookup of one level: out[level·TAPS + dx + R] = the level's row of (y, x1)
 // sampled linearly (zeros outside) at x/2^level + dx, through the same coordinate round
-// trip (the row coordinate is exactly 0 on the one-row plane).
+// trip (the row coordinate is exactly 0 on the one-row plane). Work-item (block of 16
+// pixels from block_start, y, n), explicitly vectorised: PoCL left the one-pixel form
+// scalar.
 __kernel void row_lookup(CTENSOR(vol), CTENSOR(flow), int flow_ns, TENSOR(out), int out_ns, int H, int W1, int w,
                          int level) {
-  const int px = get_global_id(0), py = get_global_id(1), n = get_global_id(2);
-  if (px >= W1) return;
-  const int plane1 = H * W1;
-  const float c = ((float)px + PTR(flow)[n * flow_ns + py * W1 + px]) / (float)(1 << level);
-  __global const float* v = PTR(vol) + ((long)n * plane1 + py * W1 + px) * w;
-  __global float* o = PTR(out) + n * out_ns + level * TAPS * plane1 + py * W1 + px;
-#pragma unroll
-  for (int d = 0; d < TAPS; ++d) {
-    int i0, i1;
-    float w0, w1;
-    axis_taps(grid_coordinate(c + (float)(d - RADIUS), w), w, &i0, &i1, &w0, &w1);
-    o[d * plane1] = v[i0] * w0 + v[i1] * w1;
-  }
+  const int py = get_global_id(1), n = get_global_id(2);
+  if (16 * (int)get_global_id(0) >= W1) return;
+  const int x0 = block_start(get_global_id(0), W1), plane1 = H * W1;
+  const int16 col = block_columns(x0, W1) - x0;  // lanes past a row narrower than 16: its last pixel
+  const float16 c = (convert_float16(x0 + col) + load16_clamped(PTR(flow) + n * flow_ns + py * W1, x0, W1)) /
+                    (float)(1 << level);
+  __global const float* v = PTR(vol) + ((long)n * plane1 + py * W1 + x0) * w;
+  __global float* o = PTR(out) + n * out_ns + level * TAPS * plane1 + py * W1 + x0;
+  for (int d = 0; d < TAPS; ++d)
+    store16(row_samples16(v, w, col, c + (float)(d - RADIUS)), o + d * plane1, W1 - x0);
 }

@@ -39,19 +39,6 @@ inline __attribute__((always_inline)) void plane_taps16(__global const float* g,
   *v1 = vload16(0, t1);
 }
 
-// The corr taps: lane l samples row col.l, rows `wl` apart, at s.l.
-inline __attribute__((always_inline)) float16 row_samples16(__global const float* cr, int wl, int16 col, float16 s) {
-  int16 i0, i1;
-  float16 w0, w1;
-  axis_taps16(grid_coordinate16(s, wl), wl, &i0, &i1, &w0, &w1);
-  int a[16], b[16];
-  float t0[16], t1[16];
-  vstore16(col * wl + i0, 0, a);
-  vstore16(col * wl + i1, 0, b);
-  for (int l = 0; l < 16; ++l) t0[l] = cr[a[l]], t1[l] = cr[b[l]];
-  return vload16(0, t0) * w0 + vload16(0, t1) * w1;
-}
-
 // One level: geo (N, GEO_C, Dl, h, w) dense, corr (N, h, w, wl) dense.
 __kernel void geo_lookup(CTENSOR(geo), int Dl, CTENSOR(corr), int wl, CTENSOR(disp), int disp_ns, TENSOR(out),
                          int out_ns, int h, int w, int level) {
