@@ -166,6 +166,16 @@ inline int hmax16(int16 v) {
 
 #define LANES16 ((int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
 
+// p[i.l] for lane l: 16 scalar loads through a private row, the per-lane path of every
+// gather here and in the kernels (PoCL emits no vector gather for them).
+inline __attribute__((always_inline)) float16 load16_at(__global const float* p, int16 i) {
+  int j[16];
+  float t[16];
+  vstore16(i, 0, j);
+  for (int l = 0; l < 16; ++l) t[l] = p[j[l]];
+  return vload16(0, t);
+}
+
 // `len` is the row length: every vector load of the fast path must lie inside the row.
 inline __attribute__((always_inline)) gather16 make_gather16(int16 i0, int16 i1, int x0, int len) {
   gather16 g;
@@ -193,16 +203,8 @@ inline __attribute__((always_inline)) void gather16_taps(__global const float* r
       *v1 = select(*v1, vload16(0, p + j + 1), here);
     }
   } else {
-    float t0[16], t1[16];
-    int j0[16], j1[16];
-    vstore16(g->i0, 0, j0);
-    vstore16(g->i1, 0, j1);
-    for (int l = 0; l < 16; ++l) {
-      t0[l] = row[j0[l]];
-      t1[l] = row[j1[l]];
-    }
-    *v0 = vload16(0, t0);
-    *v1 = vload16(0, t1);
+    *v0 = load16_at(row, g->i0);
+    *v1 = load16_at(row, g->i1);
   }
 }
 
@@ -213,12 +215,7 @@ inline __attribute__((always_inline)) float16 row_samples16(__global const float
   int16 i0, i1;
   float16 w0, w1;
   axis_taps16(grid_coordinate16(s, wl), wl, &i0, &i1, &w0, &w1);
-  int a[16], b[16];
-  float t0[16], t1[16];
-  vstore16(col * wl + i0, 0, a);
-  vstore16(col * wl + i1, 0, b);
-  for (int l = 0; l < 16; ++l) t0[l] = cr[a[l]], t1[l] = cr[b[l]];
-  return vload16(0, t0) * w0 + vload16(0, t1) * w1;
+  return load16_at(cr, col * wl + i0) * w0 + load16_at(cr, col * wl + i1) * w1;
 }
 
 // The first column of block `b` of a row of W pixels: blocks of 16 from the left, the

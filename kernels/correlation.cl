@@ -115,23 +115,37 @@ inline __attribute__((always_inline)) void pixel_window(__global const float* fl
 // RAFT's lookup of one level: out[level·TAPS² + (dx+R)·TAPS + (dy+R)] = the level's
 // plane of query pixel p sampled at c + (dx, dy), c = (p + flow(p))/2^level, with
 // grid_sample's four taps (zeros outside). The taps along x depend on dx only and those
-// along y on dy only, so each axis is resolved once per offset.
+// along y on dy only, so each axis is resolved once per offset. Work-item (block of 16
+// pixels from block_start, y, n), explicitly vectorised (PoCL left the one-pixel form
+// scalar): each lane gathers from its own plane.
 __kernel void corr_lookup(CTENSOR(vol), CTENSOR(flow), int flow_ns, TENSOR(out), int out_ns, int H1, int W1,
                           int h, int w, int level) {
-  const int px = get_global_id(0), py = get_global_id(1), n = get_global_id(2);
-  if (px >= W1) return;
-  const int plane1 = H1 * W1;
-  lookup_window t;
-  pixel_window(PTR(flow), flow_ns, n, px, py, H1, W1, h, w, level, &t);
-  __global const float* v = PTR(vol) + ((long)n * plane1 + py * W1 + px) * h * w;
-  __global float* o = PTR(out) + n * out_ns + level * TAPS * TAPS * plane1 + py * W1 + px;
-#pragma unroll
+  const int py = get_global_id(1), n = get_global_id(2);
+  if (16 * (int)get_global_id(0) >= W1) return;
+  const int x0 = block_start(get_global_id(0), W1), plane1 = H1 * W1;
+  const int16 col = block_columns(x0, W1) - x0;  // lanes past a row narrower than 16: its last pixel
+  __global const float* f = PTR(flow) + n * flow_ns + py * W1;
+  const float inv = 1.0f / (float)(1 << level);
+  const float16 cx = (convert_float16(x0 + col) + load16_clamped(f, x0, W1)) * inv;
+  const float16 cy = ((float)py + load16_clamped(f + plane1, x0, W1)) * inv;
+  int16 xa[TAPS], xb[TAPS], ya[TAPS], yb[TAPS];
+  float16 wxa[TAPS], wxb[TAPS], wya[TAPS], wyb[TAPS];
+  for (int d = 0; d < TAPS; ++d) {
+    axis_taps16(grid_coordinate16(cx + (float)(d - RADIUS), w), w, &xa[d], &xb[d], &wxa[d], &wxb[d]);
+    axis_taps16(grid_coordinate16(cy + (float)(d - RADIUS), h), h, &ya[d], &yb[d], &wya[d], &wyb[d]);
+  }
+  // Each lane's own plane of the volume.
+  __global const float* v = PTR(vol) + ((long)n * plane1 + py * W1 + x0) * h * w;
+  const int16 planes = col * (h * w);
+  __global float* o = PTR(out) + n * out_ns + level * TAPS * TAPS * plane1 + py * W1 + x0;
   for (int dx = 0; dx < TAPS; ++dx)
-#pragma unroll
-    for (int dy = 0; dy < TAPS; ++dy)
-      o[(dx * TAPS + dy) * plane1] =
-          v[t.y0[dy] * w + t.x0[dx]] * (t.wx0[dx] * t.wy0[dy]) + v[t.y0[dy] * w + t.x1[dx]] * (t.wx1[dx] * t.wy0[dy]) +
-          v[t.y1[dy] * w + t.x0[dx]] * (t.wx0[dx] * t.wy1[dy]) + v[t.y1[dy] * w + t.x1[dx]] * (t.wx1[dx] * t.wy1[dy]);
+    for (int dy = 0; dy < TAPS; ++dy) {
+      const int16 r0 = planes + ya[dy] * w, r1 = planes + yb[dy] * w;
+      const float16 s =
+          load16_at(v, r0 + xa[dx]) * (wxa[dx] * wya[dy]) + load16_at(v, r0 + xb[dx]) * (wxb[dx] * wya[dy]) +
+          load16_at(v, r1 + xa[dx]) * (wxa[dx] * wyb[dy]) + load16_at(v, r1 + xb[dx]) * (wxb[dx] * wyb[dy]);
+      store16(s, o + (dx * TAPS + dy) * plane1, W1 - x0);
+    }
 }
 
 // ---- The same lookup computed from the features (no volume) ----

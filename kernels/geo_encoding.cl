@@ -30,13 +30,8 @@ inline __attribute__((always_inline)) void plane_taps16(__global const float* g,
     }
     return;
   }
-  int a[16], b[16];
-  float t0[16], t1[16];
-  vstore16(i0 * plane + col, 0, a);
-  vstore16(i1 * plane + col, 0, b);
-  for (int l = 0; l < 16; ++l) t0[l] = g[a[l]], t1[l] = g[b[l]];
-  *v0 = vload16(0, t0);
-  *v1 = vload16(0, t1);
+  *v0 = load16_at(g, i0 * plane + col);
+  *v1 = load16_at(g, i1 * plane + col);
 }
 
 // One level: geo (N, GEO_C, Dl, h, w) dense, corr (N, h, w, wl) dense.

@@ -21,8 +21,8 @@ DEFINE_SOURCE_TAPS(source_taps, int, float, (int), (float))
 DEFINE_SOURCE_TAPS(source_taps16, int16, float16, convert_int16, convert_float16)
 
 // Work-item (block of 16 output columns, output row, plane): one row's taps are shared,
-// the columns' taps are vectors, and the four gathers are scalar loads into private
-// rows (PoCL left the one-output-per-work-item form scalar: 5 ns per output).
+// the columns' taps are vectors, and the four gathers are load16_at (PoCL left the
+// one-output-per-work-item form scalar: 5 ns per output).
 __kernel void resize_bilinear(CTENSOR(x), TENSOR(out), int h, int w, int oh, int ow, float ry, float rx, float off,
                               float value_scale) {
   const int oy = get_global_id(1), q = get_global_id(2);
@@ -36,17 +36,7 @@ __kernel void resize_bilinear(CTENSOR(x), TENSOR(out), int h, int w, int oh, int
   source_taps16(block_columns(ox0, ow), rx, off, w, &x0, &x1, &lx);
   __global const float* r0 = PTR(x) + (q * h + y0) * w;
   __global const float* r1 = PTR(x) + (q * h + y1) * w;
-  int i0[16], i1[16];
-  float v00[16], v01[16], v10[16], v11[16];  // v_ij: row tap i, column tap j
-  vstore16(x0, 0, i0);
-  vstore16(x1, 0, i1);
-  for (int l = 0; l < 16; ++l) {
-    v00[l] = r0[i0[l]];
-    v01[l] = r0[i1[l]];
-    v10[l] = r1[i0[l]];
-    v11[l] = r1[i1[l]];
-  }
-  const float16 top = (1.0f - lx) * vload16(0, v00) + lx * vload16(0, v01);
-  const float16 bottom = (1.0f - lx) * vload16(0, v10) + lx * vload16(0, v11);
+  const float16 top = (1.0f - lx) * load16_at(r0, x0) + lx * load16_at(r0, x1);
+  const float16 bottom = (1.0f - lx) * load16_at(r1, x0) + lx * load16_at(r1, x1);
   store16(value_scale * ((1.0f - ly) * top + ly * bottom), PTR(out) + (q * oh + oy) * ow + ox0, ow - ox0);
 }

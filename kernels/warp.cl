@@ -13,20 +13,6 @@
 // on few rows. Grid: (column blocks, H, N · channel blocks).
 #define WARP_BLOCK 16
 
-// The four taps of 16 lanes whose sample rows differ: scalar loads.
-inline __attribute__((always_inline)) float16 taps_per_lane(__global const float* s, int16 i00, int16 i01,
-                                                            int16 i10, int16 i11, float16 w00, float16 w01,
-                                                            float16 w10, float16 w11) {
-  int a[16], b[16], c[16], d[16];
-  float va[16], vb[16], vc[16], vd[16];
-  vstore16(i00, 0, a);
-  vstore16(i01, 0, b);
-  vstore16(i10, 0, c);
-  vstore16(i11, 0, d);
-  for (int l = 0; l < 16; ++l) va[l] = s[a[l]], vb[l] = s[b[l]], vc[l] = s[c[l]], vd[l] = s[d[l]];
-  return vload16(0, va) * w00 + vload16(0, vb) * w01 + vload16(0, vc) * w10 + vload16(0, vd) * w11;
-}
-
 // out[n] = A(x[n], flow[n mod flow_items]); flow channel 0 = x, 1 = y.
 __kernel void warp_bilinear(CTENSOR(x), int x_ns, CTENSOR(flow), int flow_ns, int flow_items,
                             TENSOR(out), int out_ns, int C, int H, int W) {
@@ -54,7 +40,8 @@ __kernel void warp_bilinear(CTENSOR(x), int x_ns, CTENSOR(flow), int flow_ns, in
       gather16_taps(src + yb.s0 * W, &g, &v10, &v11);
       r = v00 * w00 + v01 * w01 + v10 * w10 + v11 * w11;
     } else {
-      r = taps_per_lane(src, ya * W + xa, ya * W + xb, yb * W + xa, yb * W + xb, w00, w01, w10, w11);
+      r = load16_at(src, ya * W + xa) * w00 + load16_at(src, ya * W + xb) * w01 +
+          load16_at(src, yb * W + xa) * w10 + load16_at(src, yb * W + xb) * w11;
     }
     store16(r, dst, W - x0);
   }

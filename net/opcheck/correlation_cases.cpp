@@ -102,7 +102,9 @@ void addPyramidCases(std::vector<OpCase>& cases) {
   const std::vector<Size> sizes = {{{1, 1, 8, 8}, {1, 1, 8, 8}},
                                    {{2, 3, 9, 11}, {2, 3, 9, 11}},
                                    {{1, 21, 5, 7}, {1, 21, 17, 19}},
-                                   {{2, 256, 7, 10}, {2, 256, 9, 8}}};
+                                   {{2, 256, 7, 10}, {2, 256, 9, 8}},
+                                   // Rows of several 16-pixel blocks, the last one overlapping.
+                                   {{1, 8, 4, 37}, {1, 8, 12, 40}}};
   for (const auto& s : sizes) {
     const std::string name = ocl::shapeString(s.f1) + " x " + ocl::shapeString(s.f2);
     const ocl::Shape os = {s.f1[0], 324, s.f1[2], s.f1[3]};

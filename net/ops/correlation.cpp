@@ -159,8 +159,9 @@ CorrPyramid allPairsPyramid(Queue& q, const Tensor& f1, const Tensor& f2, int le
   auto k = q.runtime->kernel("correlation", "corr_lookup", kOptions);
   return eachLevel(levels, wait, [&](int i, const Events& w) {
     const Tensor& v = pyramid.levels[i];
-    return k.launch(q, ocl::Range(f.w, f.h, f.n), ocl::Range(rowLocal(f.w), 1, 1), w, v, flow, strideArg(flow, op), out,
-                    strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(v.dim(2), op), asInt(v.dim(3), op), cl_int(i));
+    return k.launch(q, ocl::Range((f.w + 15) / 16, f.h, f.n), ocl::Range(1, 1, 1), w, v, flow, strideArg(flow, op),
+                    out, strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(v.dim(2), op), asInt(v.dim(3), op),
+                    cl_int(i));
   });
 }
 
