@@ -39,8 +39,8 @@ __kernel void avg_pool_blocks(CTENSOR(x), TENSOR(out), int h, int w, int oh, int
 // Any window, stride and padding (RAFT-Stereo's 3×3 / 2 with padding 1): work-item
 // (k, oy, plane) writes outputs of a row from column block_start(k) on, 16 lanes summed
 // in the scalar order (window rows, then columns; a lane adds 0 where its column is
-// padding). One output per work-item stayed scalar on PoCL (1.8 ms for RAFT-Stereo's
-// 128 planes of 64×128, 0.4 ms this way).
+// padding). One output per work-item stayed scalar on PoCL (1.8–2.2 ms for
+// RAFT-Stereo's 128 planes of 64×128, 0.7–0.8 ms this way).
 
 // row[c0 + sw·l] for lane l, 0 outside [0, w).
 inline __attribute__((always_inline)) float16 strided16(__global const float* row, int c0, int sw, int w) {
