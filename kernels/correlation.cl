@@ -138,14 +138,15 @@ __kernel void corr_lookup(CTENSOR(vol), CTENSOR(flow), int flow_ns, TENSOR(out),
   __global const float* v = PTR(vol) + ((long)n * plane1 + py * W1 + x0) * h * w;
   const int16 planes = col * (h * w);
   __global float* o = PTR(out) + n * out_ns + level * TAPS * TAPS * plane1 + py * W1 + x0;
-  for (int dx = 0; dx < TAPS; ++dx)
-    for (int dy = 0; dy < TAPS; ++dy) {
-      const int16 r0 = planes + ya[dy] * w, r1 = planes + yb[dy] * w;
+  for (int dy = 0; dy < TAPS; ++dy) {
+    const int16 r0 = planes + ya[dy] * w, r1 = planes + yb[dy] * w;
+    for (int dx = 0; dx < TAPS; ++dx) {
       const float16 s =
           load16_at(v, r0 + xa[dx]) * (wxa[dx] * wya[dy]) + load16_at(v, r0 + xb[dx]) * (wxb[dx] * wya[dy]) +
           load16_at(v, r1 + xa[dx]) * (wxa[dx] * wyb[dy]) + load16_at(v, r1 + xb[dx]) * (wxb[dx] * wyb[dy]);
       store16(s, o + (dx * TAPS + dy) * plane1, W1 - x0);
     }
+  }
 }
 
 // ---- The same lookup computed from the features (no volume) ----

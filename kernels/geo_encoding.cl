@@ -17,12 +17,13 @@
 #define TAPS (2 * RADIUS + 1)
 
 // Lane l of plane i0.l and of plane i1.l at column g + col.l, from a channel's planes
-// `plane` apart: blended vector loads of the few planes a smooth disparity touches
-// (when the 16 columns are consecutive, a row of at least 16), else lane by lane.
+// `plane` apart: with `blend`, vector loads of planes lo … hi (the few a smooth
+// disparity touches, in a row of at least 16 consecutive columns) blended by lane, else
+// lane by lane.
 inline __attribute__((always_inline)) void plane_taps16(__global const float* g, int plane, int16 i0, int16 i1,
-                                                        int16 col, bool vectors, float16* v0, float16* v1) {
-  const int lo = hmin16(i0), hi = hmax16(i1);
-  if (vectors && hi - lo < 4) {
+                                                        int16 col, int lo, int hi, bool blend, float16* v0,
+                                                        float16* v1) {
+  if (blend) {
     for (int j = lo; j <= hi; ++j) {
       const float16 v = vload16(0, g + j * plane);
       *v0 = select(*v0, v, i0 == j);
@@ -48,14 +49,16 @@ __kernel void geo_lookup(CTENSOR(geo), int Dl, CTENSOR(corr), int wl, CTENSOR(di
   __global const float* g = PTR(geo) + n * GEO_C * Dl * plane + y * w + x0;
   __global const float* cr = PTR(corr) + ((n * h + y) * w + x0) * wl;
   const int count = w - x0;
-  const bool vectors = w >= 16;
   for (int k = 0; k < TAPS; ++k) {
     int16 i0, i1;
     float16 w0, w1;
     axis_taps16(grid_coordinate16((float)(k - RADIUS) + d, Dl), Dl, &i0, &i1, &w0, &w1);
+    // The same planes for every channel.
+    const int lo = hmin16(i0), hi = hmax16(i1);
+    const bool blend = w >= 16 && hi - lo < 4;
     for (int c = 0; c < GEO_C; ++c) {
       float16 v0 = 0.0f, v1 = 0.0f;
-      plane_taps16(g + c * Dl * plane, plane, i0, i1, col, vectors, &v0, &v1);
+      plane_taps16(g + c * Dl * plane, plane, i0, i1, col, lo, hi, blend, &v0, &v1);
       store16(v0 * w0 + v1 * w1, o + (c * TAPS + k) * plane, count);
     }
     store16(row_samples16(cr, wl, col, q0 + (float)(k - RADIUS)), o + (GEO_C * TAPS + k) * plane, count);

@@ -30,6 +30,7 @@ __kernel void warp_bilinear(CTENSOR(x), int x_ns, CTENSOR(flow), int flow_ns, in
   // One sample row pair for the whole block: each row is a gather16 of its columns.
   const bool rows = all(ya == (int16)ya.s0) && all(yb == (int16)yb.s0);
   const gather16 g = make_gather16(xa, xb, x0, W);
+  const int16 i00 = ya * W + xa, i01 = ya * W + xb, i10 = yb * W + xa, i11 = yb * W + xb;
   __global const float* src = PTR(x) + n * x_ns + c0 * plane;
   __global float* dst = PTR(out) + n * out_ns + c0 * plane + py * W + x0;
   for (int k = 0; k < min(WARP_BLOCK, C - c0); ++k, src += plane, dst += plane) {
@@ -40,8 +41,8 @@ __kernel void warp_bilinear(CTENSOR(x), int x_ns, CTENSOR(flow), int flow_ns, in
       gather16_taps(src + yb.s0 * W, &g, &v10, &v11);
       r = v00 * w00 + v01 * w01 + v10 * w10 + v11 * w11;
     } else {
-      r = load16_at(src, ya * W + xa) * w00 + load16_at(src, ya * W + xb) * w01 +
-          load16_at(src, yb * W + xa) * w10 + load16_at(src, yb * W + xb) * w11;
+      r = load16_at(src, i00) * w00 + load16_at(src, i01) * w01 + load16_at(src, i10) * w10 +
+          load16_at(src, i11) * w11;
     }
     store16(r, dst, W - x0);
   }
