@@ -101,6 +101,23 @@ inline void stage_row(float seg[SEGW], const __global float* xc, int y, conv_ima
   }
 }
 
+// The 36 values Bᵀ·d·B of 16 tiles, position ξ = 6·i + k at w[ξ]; d[i][k] is row i,
+// column k of the tiles.
+inline void transform_input(const float16 d[6][6], float16 w[36]) {
+  float16 bd[6][6];  // Bᵀ·d, column by column
+#pragma unroll
+  for (int k = 0; k < 6; ++k) {
+    float16 u[6], r[6];
+#pragma unroll
+    for (int i = 0; i < 6; ++i) u[i] = d[i][k];
+    B_T(u, r);
+#pragma unroll
+    for (int i = 0; i < 6; ++i) bd[i][k] = r[i];
+  }
+#pragma unroll
+  for (int i = 0; i < 6; ++i) B_T(bd[i], (w + 6 * i));  // (Bᵀ·d)·B, row by row
+}
+
 // One work-item per (row of tiles, input channel): the row's six input rows staged
 // with their zero padding, then 16 tiles at a time as vector lanes. Rows of tiles are
 // the fastest index, so consecutive work-items read on down one channel plane (two of
@@ -119,26 +136,12 @@ __kernel void winograd_input(CTENSOR(x), conv_images xi, conv_images oi, conv_ge
   const int nblk = (tw + 15) / 16, panel = xi.c * 16, xiStride = nrows * nblk * panel;
   __global float* vr = PTR(v) + r * nblk * panel + c * 16;
   for (int b = 0; b < tw; b += 16) {
-    float16 d[6][6];  // d[i][k]: row i, column k of 16 tiles
+    float16 d[6][6], w[36];
 #pragma unroll
     for (int i = 0; i < 6; ++i) tile_columns(seg[i] + 4 * b, d[i]);
-    float16 bd[6][6];  // Bᵀ·d, column by column
+    transform_input(d, w);
 #pragma unroll
-    for (int k = 0; k < 6; ++k) {
-      float16 u[6], w[6];
-#pragma unroll
-      for (int i = 0; i < 6; ++i) u[i] = d[i][k];
-      B_T(u, w);
-#pragma unroll
-      for (int i = 0; i < 6; ++i) bd[i][k] = w[i];
-    }
-#pragma unroll
-    for (int i = 0; i < 6; ++i) {  // (Bᵀ·d)·B, row by row
-      float16 w[6];
-      B_T(bd[i], w);
-#pragma unroll
-      for (int k = 0; k < 6; ++k) vstore16(w[k], 0, vr + (i * 6 + k) * xiStride + (b / 16) * panel);
-    }
+    for (int q = 0; q < 36; ++q) vstore16(w[q], 0, vr + q * xiStride + (b / 16) * panel);
   }
 }
 
@@ -158,10 +161,56 @@ inline void tile_row(const float16 y[4], float16 out[4]) {
   out[3] = (float16)(rb[2], rb[3]);
 }
 
+// The 4×4 outputs of a block's 16 tiles from their 36 sums mv (position ξ = 6·i + k):
+// tile row ty, columns x0 … x0+63 of the plane op, with the bias b, the residual rp
+// (HAS_RES) and the activation (conv_direct's epilogue). Columns past the output's last
+// are not written.
+inline void store_tiles(const float16 mv[36], conv_images oi, int ty, int x0, float b, __global float* op,
+                        const __global float* rp) {
+  float16 am[4][6];  // Aᵀ·m, column by column
+#pragma unroll
+  for (int k = 0; k < 6; ++k) {
+    float16 u[6], w[4];
+#pragma unroll
+    for (int i = 0; i < 6; ++i) u[i] = mv[i * 6 + k];
+    A_T(u, w);
+#pragma unroll
+    for (int i = 0; i < 4; ++i) am[i][k] = w[i];
+  }
+  const int full = x0 + 64 <= oi.w;
+#pragma unroll
+  for (int i = 0; i < 4; ++i) {
+    const int y = ty * 4 + i;
+    if (y >= oi.h) break;
+    float16 cols[4], row[4];
+    A_T(am[i], cols);
+    tile_row(cols, row);
+    const int at = y * oi.w + x0;
+#pragma unroll
+    for (int s = 0; s < 4; ++s) {
+      float16 val = row[s] + b;
+      if (full) {
+#if HAS_RES
+        val += vload16(0, rp + at + 16 * s);
+#endif
+        vstore16(activate_float16(val), 0, op + at + 16 * s);
+      } else {
+        lanes16 l;
+        l.v = val;
+        for (int e = 0; e < 16 && x0 + 16 * s + e < oi.w; ++e) {
+          float v = l.s[e];
+#if HAS_RES
+          v += rp[at + 16 * s + e];
+#endif
+          op[at + 16 * s + e] = activate(v);
+        }
+      }
+    }
+  }
+}
+
 // One work-item per (row of tiles, output channel), 16 tiles at a time as vector
-// lanes: the 36 products summed over input channels back to the tiles' 4×4 outputs,
-// with the bias, the residual and the activation (conv_direct's epilogue). Blocks that
-// reach past the output's last column are written value by value.
+// lanes: the 36 products summed over input channels back to the tiles' 4×4 outputs.
 __kernel void winograd_output(CTENSOR(m), conv_images oi, CTENSOR(bias), TENSOR(out), CTENSOR(res), int res_ns,
                               int n, int f0, int ty0, int nty, int nrows) {
   const int r = get_global_id(0), o = get_global_id(1);
@@ -169,52 +218,75 @@ __kernel void winograd_output(CTENSOR(m), conv_images oi, CTENSOR(bias), TENSOR(
   const int tw = (oi.w + 3) / 4, t = f0 + r / nty, ty = ty0 + r % nty;
   const int nblk = (tw + 15) / 16, pc = nrows * nblk * 16, xiStride = oi.c * pc;
   const __global float* mr = PTR(m) + o * pc + r * nblk * 16;
-  const float b = PTR(bias)[o];
   const int plane = o * oi.cs + t * oi.ts;
-  __global float* op = PTR(out) + n * oi.ns + plane;
-#if HAS_RES
-  const __global float* rp = PTR(res) + n * res_ns + plane;
-#endif
   for (int blk = 0; blk < tw; blk += 16) {
-    float16 am[4][6];  // Aᵀ·m, column by column
+    float16 mv[36];
 #pragma unroll
-    for (int k = 0; k < 6; ++k) {
-      float16 u[6], w[4];
+    for (int q = 0; q < 36; ++q) mv[q] = vload16(0, mr + q * xiStride + blk);
+    store_tiles(mv, oi, ty, blk * 4, PTR(bias)[o], PTR(out) + n * oi.ns + plane,
+                PTR(res) + n * res_ns + plane);
+  }
+}
+
+#ifdef CIN
+// Input columns xs … xs+67 of row y into seg, zeros outside the input: the columns that
+// one block's 16 tiles read.
+#define BLOCK_SEG 80
+inline void stage_block_row(float seg[BLOCK_SEG], const __global float* xc, int y, conv_images xi, int xs) {
+  const bool rowIn = y >= 0 && y < xi.h;
+  const __global float* row = xc + (rowIn ? y : 0) * xi.w;
+  if (rowIn && xs >= 0 && xs + BLOCK_SEG <= xi.w) {
 #pragma unroll
-      for (int i = 0; i < 6; ++i) u[i] = vload16(0, mr + (i * 6 + k) * xiStride + blk);
-      A_T(u, w);
+    for (int j = 0; j < BLOCK_SEG; j += 16) vstore16(vload16(0, row + xs + j), 0, seg + j);
+    return;
+  }
+  for (int j = 0; j < BLOCK_SEG; ++j) seg[j] = rowIn && xs + j >= 0 && xs + j < xi.w ? row[xs + j] : 0.0f;
+}
+
+// The whole convolution of one block of 16 tiles in one work-item, for layers of CIN
+// input channels and one frame tap: the block's transformed input (36·CIN vectors) is
+// made in local memory, then the products of each OB output channels are summed
+// straight into its outputs. Nothing passes through global scratch, and one work-item
+// does the work of 36·⌈O/OB⌉ product work-items.
+// One work-item per (block, row of tiles, item·frame); u as panel_products reads it.
+__kernel void winograd_fused(CTENSOR(x), conv_images xi, conv_images oi, conv_geometry g, CTENSOR(u),
+                             CTENSOR(bias), TENSOR(out), CTENSOR(res), int res_ns) {
+  const int blk = get_global_id(0), ty = get_global_id(1), z = get_global_id(2);
+  const int n = z / oi.t, t = z % oi.t, x0 = 64 * blk;
+  __local float16 V[36 * CIN];
+  for (int c = 0; c < CIN; ++c) {
+    const __global float* xc = PTR(x) + n * xi.ns + c * xi.cs + t * xi.ts;
+    float16 d[6][6], w[36];
 #pragma unroll
-      for (int i = 0; i < 4; ++i) am[i][k] = w[i];
+    for (int i = 0; i < 6; ++i) {
+      float seg[BLOCK_SEG];
+      stage_block_row(seg, xc, ty * 4 - g.ph + i, xi, x0 - g.pw);
+      tile_columns(seg, d[i]);
     }
-    const int x0 = blk * 4, full = x0 + 64 <= oi.w;
+    transform_input(d, w);
 #pragma unroll
-    for (int i = 0; i < 4; ++i) {
-      const int y = ty * 4 + i;
-      if (y >= oi.h) break;
-      float16 cols[4], row[4];
-      A_T(am[i], cols);
-      tile_row(cols, row);
-      const int at = y * oi.w + x0;
+    for (int q = 0; q < 36; ++q) V[q * CIN + c] = w[q];
+  }
+  const int nob = (oi.c + OB - 1) / OB;
+  for (int ob = 0; ob < nob; ++ob) {
+    float16 mv[OB][36];
+    for (int q = 0; q < 36; ++q) {
+      const __global float* wp = PTR(u) + (q * nob + ob) * CIN * OB;
+      float16 acc[OB];
 #pragma unroll
-      for (int s = 0; s < 4; ++s) {
-        float16 val = row[s] + b;
-        if (full) {
-#if HAS_RES
-          val += vload16(0, rp + at + 16 * s);
-#endif
-          vstore16(activate_float16(val), 0, op + at + 16 * s);
-        } else {
-          lanes16 l;
-          l.v = val;
-          for (int e = 0; e < 16 && x0 + 16 * s + e < oi.w; ++e) {
-            float v = l.s[e];
-#if HAS_RES
-            v += rp[at + 16 * s + e];
-#endif
-            op[at + 16 * s + e] = activate(v);
-          }
-        }
+      for (int o = 0; o < OB; ++o) acc[o] = (float16)(0.0f);
+      for (int c = 0; c < CIN; ++c) {
+        const float16 v = V[q * CIN + c];
+#pragma unroll
+        for (int o = 0; o < OB; ++o) acc[o] = fma((float16)(wp[c * OB + o]), v, acc[o]);
       }
+#pragma unroll
+      for (int o = 0; o < OB; ++o) mv[o][q] = acc[o];
+    }
+    for (int o = 0; o < OB && ob * OB + o < oi.c; ++o) {
+      const int oc = ob * OB + o, plane = oc * oi.cs + t * oi.ts;
+      store_tiles(mv[o], oi, ty, x0, PTR(bias)[oc], PTR(out) + n * oi.ns + plane, PTR(res) + n * res_ns + plane);
     }
   }
 }
+#endif

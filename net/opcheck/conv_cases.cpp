@@ -27,6 +27,12 @@ ConvPlan plan(ConvPlan::Path path, int vw, int ob, int rb, int local, bool obFas
   return p;
 }
 
+ConvPlan fusedWinograd(int ob) {
+  ConvPlan p = plan(ConvPlan::Path::Winograd, 16, ob, 1, 1);
+  p.fused = true;
+  return p;
+}
+
 std::string describe(const Spec& s) {
   std::string d = "x" + ocl::shapeString(s.x) + " w" + ocl::shapeString(s.w);
   if (s.stride != 1) d += " s" + std::to_string(s.stride);
@@ -129,7 +135,9 @@ std::vector<OpCase> convCases() {
       Spec({1, 5, 9, 23}, {5, 1, 7, 7}).g(5).force(plan(P::Depthwise, 4, 1, 2, 8)),
       // Winograd F(4×4, 3×3): whole and partial tiles, output channels that do not fill a
       // block, views, batches, chunks of frames and of tile rows, (1,3,3) and 3×3×3
-      // kernels (zero frames at both ends, chunks that share frames), a forced plan.
+      // kernels (zero frames at both ends, chunks that share frames), forced plans. On a
+      // CPU driver with PoCL's local memory the 2-D layers below 228 input channels run
+      // fused, the rest and the forced unfused plans in three passes.
       Spec({1, 16, 8, 16}, {16, 16, 3, 3}).small(),
       Spec({2, 20, 9, 37}, {24, 20, 3, 3}, Act::ReLU).res().view().small(),
       Spec({1, 32, 5, 7}, {17, 32, 3, 3}, Act::Sigmoid),
@@ -140,6 +148,10 @@ std::vector<OpCase> convCases() {
       Spec({1, 16, 5, 6, 10}, {16, 16, 3, 3, 3}, Act::ReLU).res().view().small(),
       Spec({1, 48, 6, 40, 40}, {32, 48, 3, 3, 3}, Act::LeakyReLU001),
       Spec({1, 3, 7, 9}, {5, 3, 3, 3}).force(plan(P::Winograd, 16, 8, 1, 1)).small(),
+      Spec({2, 20, 9, 37}, {24, 20, 3, 3}, Act::ReLU).res().view().force(plan(P::Winograd, 16, 6, 1, 1)),
+      Spec({2, 5, 6, 70}, {7, 5, 3, 3}, Act::LeakyReLU01).res().view().force(fusedWinograd(6)).small(),
+      Spec({1, 3, 1, 9}, {17, 3, 3, 3}).force(fusedWinograd(8)).small(),
+      Spec({1, 240, 9, 21}, {20, 240, 3, 3}, Act::ReLU).res(),
       // im2col and panel products (the CPU planner's choice for one kernel row or column
       // with ≥ 16 channels on AVX2; row segments for a row): partial blocks across rows,
       // views, a residual, output channels that do not fill a block, several chunks of

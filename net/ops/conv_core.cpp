@@ -143,9 +143,15 @@ ConvCore::ConvCore(ocl::Runtime& rt, std::string op, int outChannels, int inChan
   const TuneMode mode = tuneMode();
   const bool anyPath = mode.kind != TuneMode::Kind::Path;
   const CpuPaths paths{anyPath || mode.path == ConvPlan::Path::Winograd, anyPath || mode.path == ConvPlan::Path::Gemm,
-                       static_cast<int>(rt.device().floatVectorWidth)};
+                       static_cast<int>(rt.device().floatVectorWidth), rt.device().localMemBytes};
   if (forced || rt.device().type != "GPU") fixed_ = forced ? *forced : choosePlan(rt.device().type, shape, paths);
   if (fixed_) validate(*fixed_, g, outChannels, cin_, name);
+  require(!fixed_ || !fixed_->fused ||
+              (fixed_->path == ConvPlan::Path::Winograd && winograd::fusable(shape, rt.device().localMemBytes)),
+          name,
+          "a fused plan is a Winograd plan of one frame tap, here needing " +
+              std::to_string(winograd::fusedLocalBytes(cin_)) + " bytes of local memory; the device has " +
+              std::to_string(rt.device().localMemBytes));
 
   // Padded to the widest output channel block any plan reads unchecked.
   std::vector<float> b(ceilDiv(outChannels, 64) * 64, 0.f);

@@ -40,7 +40,7 @@ std::string ConvPlan::describe() const {
   if (path == Path::Gemm) return std::string(pathName(path)) + " ob" + std::to_string(ob);
   return std::string(pathName(path)) + " vw" + std::to_string(vw) + " ob" + std::to_string(ob) + " rb" +
          std::to_string(rb) + " l" + std::to_string(local) + (obFast ? " obfast" : "") +
-         (prefetch ? " pf" + std::to_string(prefetch) : "");
+         (prefetch ? " pf" + std::to_string(prefetch) : "") + (fused ? " fused" : "");
 }
 
 ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, CpuPaths paths) {
@@ -95,6 +95,7 @@ ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, CpuPaths 
     p.path = ConvPlan::Path::Winograd;
     p.ob = productBlock;
     p.rb = 1;
+    p.fused = winograd::fusable(s, paths.localBytes);
     return p;
   }
   // Measured on AVX2 only (1×5, 5×1, 1×1 and 1×15 layers of 128–384 channels:
@@ -160,19 +161,21 @@ std::string encodePlan(const ConvPlan& p) {
   std::ostringstream o;
   o << static_cast<int>(p.path) << ' ' << p.vw << ' ' << p.ob << ' ' << p.rb << ' ' << p.local << ' '
     << (p.obFast ? 1 : 0) << ' ' << p.prefetch << ' ' << p.tile.m << ' ' << p.tile.n << ' ' << p.tile.rm << ' '
-    << p.tile.rn;
+    << p.tile.rn << ' ' << (p.fused ? 1 : 0);
   return o.str();
 }
 
 std::optional<ConvPlan> parsePlan(const std::string& line) {
   std::istringstream in(line);
-  int path = -1, obFast = 0;
+  int path = -1, obFast = 0, fused = 0;
   ConvPlan p;
   in >> path >> p.vw >> p.ob >> p.rb >> p.local >> obFast >> p.prefetch >> p.tile.m >> p.tile.n >> p.tile.rm >>
       p.tile.rn;
   if (!in || path < 0 || path > static_cast<int>(ConvPlan::Path::Gemm)) return std::nullopt;
+  if (!(in >> fused)) fused = 0;  // lines written before the field existed
   p.path = static_cast<ConvPlan::Path>(path);
   p.obFast = obFast != 0;
+  p.fused = fused != 0;
   return p;
 }
 

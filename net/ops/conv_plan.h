@@ -21,7 +21,8 @@ namespace bidacl::ops {
 // go unused).
 // Winograd (kernels/conv_winograd.cl, 3×3 stride-1 layers on a CPU) and Gemm (im2col,
 // net/ops/conv_gemm.h): ob blocks their matrix products (kernels/conv_panels.cl); the
-// other fields go unused.
+// other fields go unused. fused (Winograd, one frame tap): one kernel per block of tiles
+// instead of three passes through global scratch (net/ops/conv_winograd.h).
 struct ConvTile {
   int m = 64, n = 64, rm = 4, rn = 4;
   int workGroup() const { return (m / rm) * (n / rn); }
@@ -34,6 +35,7 @@ struct ConvPlan {
   int vw = 16, ob = 16, rb = 1, local = 1;
   bool obFast = true;
   int prefetch = 0;
+  bool fused = false;
   ConvTile tile;
   std::string describe() const;  // "direct vw16 ob16 rb1 l1 obfast pf48", "tiled m64 n64 r4x4"
   bool operator==(const ConvPlan& o) const {
@@ -41,7 +43,7 @@ struct ConvPlan {
     if (path == Path::Tiled) return tile == o.tile;
     if (path == Path::Generic) return local == o.local;
     return vw == o.vw && ob == o.ob && rb == o.rb && local == o.local && obFast == o.obFast &&
-           prefetch == o.prefetch;
+           prefetch == o.prefetch && fused == o.fused;
   }
 };
 
@@ -59,12 +61,14 @@ struct ConvShape {
 // row block is then fitted to each output height (fitRows). On a GPU this is the
 // direct plan; which plan a shape runs there is chosen per shape (gpuCandidates).
 // paths: which of a CPU's own paths a layer may take (both, unless a path is forced),
-// and the device's native float vector width, which sizes their register blocks.
+// the device's native float vector width, which sizes their register blocks, and its
+// local memory, which decides whether a Winograd layer runs fused.
 // Winograd takes 3×3 stride-1 layers, Gemm those of one kernel row or column, both with
 // at least kWinogradChannels input and output channels.
 struct CpuPaths {
   bool winograd = true, gemm = true;
   int vectorFloats = 16;
+  size_t localBytes = 0;
 };
 ConvPlan choosePlan(const std::string& deviceType, const ConvShape& s, CpuPaths paths = {});
 constexpr int kWinogradChannels = 16;

@@ -37,6 +37,12 @@ bool eligible(const ConvShape& s) {
   return s.groups == 1 && s.kh == 3 && s.kw == 3 && s.st == 1 && s.sh == 1 && s.sw == 1;
 }
 
+bool fusable(const ConvShape& s, size_t localBytes) {
+  return eligible(s) && s.kt == 1 && fusedLocalBytes(s.inChannels) <= localBytes;
+}
+
+size_t fusedLocalBytes(int inChannels) { return size_t{kPositions} * 16 * sizeof(float) * inChannels; }
+
 std::vector<float> transformWeights(const std::vector<float>& weight, int outChannels, int inChannels, int kt,
                                     int ob) {
   const int blocks = (outChannels + ob - 1) / ob;
@@ -61,8 +67,21 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
   return packed;
 }
 
+// One launch: work-item (block, tile row, item·frame) as winograd_fused reads them.
+::cl::Event runFused(ocl::Queue& q, const ConvPlan& p, const ConvGeometry& g, Act act, const ConvLaunch& l,
+                     const ocl::Events& wait) {
+  const int tw = (l.oi.w + 3) / 4, th = (l.oi.h + 3) / 4, nblk = (tw + 15) / 16;
+  auto fused = q.runtime->kernel("conv_winograd", "winograd_fused",
+                                 epilogueOptions(act, l.res != nullptr) + " -DCIN=" + std::to_string(l.xi.c) +
+                                     " -DOB=" + std::to_string(p.ob));
+  const ocl::Tensor& r = l.res ? *l.res : l.bias;
+  return fused.launch(q, ocl::Range(nblk, th, l.oi.n * l.oi.t), ocl::Range(1, 1, 1), wait, l.x, l.xi, l.oi, g,
+                      l.weights, l.bias, l.out, r, l.resNs);
+}
+
 ::cl::Event run(ocl::Queue& q, const ConvPlan& p, const ConvGeometry& g, Act act, const ConvLaunch& l,
                 const ocl::Events& wait) {
+  if (p.fused) return runFused(q, p, g, act, l, wait);
   const int C = l.xi.c, O = l.oi.c, tw = (l.oi.w + 3) / 4, th = (l.oi.h + 3) / 4, kt = g.kt;
   const int nblk = (tw + 15) / 16;
   const Chunk chunk = chunkFor(C, O, kt, 16 * nblk, th, l.oi.t);

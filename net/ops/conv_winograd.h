@@ -12,6 +12,14 @@ namespace bidacl::ops::winograd {
 // multiplications, for a chunk's scratch of 2.25× its input and output values.
 bool eligible(const ConvShape& s);
 
+// Whether an eligible layer of one frame tap can run fused (winograd_fused): a block of
+// 16 tiles transformed, multiplied and transformed back by one work-item, its 36·C
+// transformed input vectors in local memory (localBytes: the device's). On Zen 2 with
+// PoCL (512 KiB of local memory: C ≤ 227) it took 0.5–0.7× the three passes' time on
+// the networks' layers, from 16×32 to 256×512 pixels and 16 to 192 channels.
+bool fusable(const ConvShape& s, size_t localBytes);
+size_t fusedLocalBytes(int inChannels);
+
 // The weights G·g·Gᵀ of each (output channel, input channel, frame tap), packed for
 // the products' blocks of ob output channels, item ξ after item ξ: [36][O/ob][C][kt][ob].
 // weight: PyTorch's (O, C, kt, 3, 3).
