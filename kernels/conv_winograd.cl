@@ -65,24 +65,26 @@ inline void transpose4x4(const float8 r[4], float8 o[4]) {
 //   tile:  0 2 4 6  1 3 5 7  8 10 12 14    9 11 13 15,
 // which the products ignore and the output transform's transposes undo. Columns 4
 // and 5 are columns 0 and 1 of the next tile: the same transposes of loads 4 later.
-inline void tile_columns(const float* s, float16 c[6]) {
-  float8 lo[4], hi[4], o[4], p[4];
-#pragma unroll
-  for (int h = 0; h < 2; ++h) {
-#pragma unroll
-    for (int q = 0; q < 4; ++q) {
-      lo[q] = vload8(0, s + 32 * h + 8 * q);
-      hi[q] = vload8(0, s + 32 * h + 8 * q + 4);
-    }
-    transpose4x4(lo, o);
-    transpose4x4(hi, p);
-    if (h == 0) {
-      c[0].lo = o[0], c[1].lo = o[1], c[2].lo = o[2], c[3].lo = o[3], c[4].lo = p[0], c[5].lo = p[1];
-    } else {
-      c[0].hi = o[0], c[1].hi = o[1], c[2].hi = o[2], c[3].hi = o[3], c[4].hi = p[0], c[5].hi = p[1];
-    }
+// s[0 … 67] are read; tile_columns reads a private row, tile_columns_global a global one.
+#define DEFINE_TILE_COLUMNS(NAME, SPACE)                                                                    \
+  inline void NAME(SPACE const float* s, float16 c[6]) {                                                   \
+    float8 lo[4], hi[4], o[4], p[4];                                                                        \
+    _Pragma("unroll") for (int h = 0; h < 2; ++h) {                                                          \
+      _Pragma("unroll") for (int q = 0; q < 4; ++q) {                                                        \
+        lo[q] = vload8(0, s + 32 * h + 8 * q);                                                              \
+        hi[q] = vload8(0, s + 32 * h + 8 * q + 4);                                                          \
+      }                                                                                                     \
+      transpose4x4(lo, o);                                                                                  \
+      transpose4x4(hi, p);                                                                                  \
+      if (h == 0) {                                                                                         \
+        c[0].lo = o[0], c[1].lo = o[1], c[2].lo = o[2], c[3].lo = o[3], c[4].lo = p[0], c[5].lo = p[1];     \
+      } else {                                                                                              \
+        c[0].hi = o[0], c[1].hi = o[1], c[2].hi = o[2], c[3].hi = o[3], c[4].hi = p[0], c[5].hi = p[1];     \
+      }                                                                                                     \
+    }                                                                                                       \
   }
-}
+DEFINE_TILE_COLUMNS(tile_columns, __private)
+DEFINE_TILE_COLUMNS(tile_columns_global, __global)
 
 // Input row y into seg, column j of seg being input column j − pw, zeros outside the
 // input (SEGW, a build option, covers every block's columns).
@@ -229,18 +231,53 @@ __kernel void winograd_output(CTENSOR(m), conv_images oi, CTENSOR(bias), TENSOR(
 }
 
 #ifdef CIN
-// Input columns xs … xs+67 of row y into seg, zeros outside the input: the columns that
-// one block's 16 tiles read.
-#define BLOCK_SEG 80
+// The 68 input columns xs … that one block's 16 tiles read.
+#define BLOCK_SEG 68
+// Columns xs … xs+67 of row y of the plane xc into seg, zeros outside the input.
 inline void stage_block_row(float seg[BLOCK_SEG], const __global float* xc, int y, conv_images xi, int xs) {
   const bool rowIn = y >= 0 && y < xi.h;
   const __global float* row = xc + (rowIn ? y : 0) * xi.w;
-  if (rowIn && xs >= 0 && xs + BLOCK_SEG <= xi.w) {
+  for (int j = 0; j < BLOCK_SEG; ++j) seg[j] = rowIn && xs + j >= 0 && xs + j < xi.w ? row[xs + j] : 0.0f;
+}
+
+// The cache lines of the next channel's block_rows, fetched while this one's are
+// transformed: the rows of one channel plane are too short for the hardware to see a
+// stream, and waiting on each miss cost a seventh of the layer's time (48→48 channels
+// at 256×512 on Zen 2: 18.7 → 16.3 ms). PREFETCH: the plan's (clang's builtin).
+#ifdef PREFETCH
+inline void prefetch_block_rows(const __global float* xc, conv_images xi, int y0, int xs) {
+  const int x = clamp(xs, 0, xi.w - 1);
 #pragma unroll
-    for (int j = 0; j < BLOCK_SEG; j += 16) vstore16(vload16(0, row + xs + j), 0, seg + j);
+  for (int i = 0; i < 6; ++i) {
+    const __global float* row = xc + clamp(y0 + i, 0, xi.h - 1) * xi.w;
+#pragma unroll
+    for (int j = 0; j < BLOCK_SEG; j += 16) __builtin_prefetch(row + min(x + j, xi.w - 1));
+  }
+}
+#endif
+
+// Rows ty·4 − ph … + 5 of the block of 16 tiles whose first input column is xs, as
+// tile_columns gives them. A block inside the input's columns reads its rows where they
+// are; one that meets the padding stages them all first (loading a row just stored in
+// pieces would wait on the store buffer).
+inline void block_rows(const __global float* xc, conv_images xi, int y0, int xs, float16 d[6][6]) {
+  if (xs >= 0 && xs + BLOCK_SEG <= xi.w) {
+#pragma unroll
+    for (int i = 0; i < 6; ++i) {
+      if (y0 + i >= 0 && y0 + i < xi.h) {
+        tile_columns_global(xc + (y0 + i) * xi.w + xs, d[i]);
+      } else {
+#pragma unroll
+        for (int k = 0; k < 6; ++k) d[i][k] = (float16)(0.0f);
+      }
+    }
     return;
   }
-  for (int j = 0; j < BLOCK_SEG; ++j) seg[j] = rowIn && xs + j >= 0 && xs + j < xi.w ? row[xs + j] : 0.0f;
+  float seg[6][BLOCK_SEG];
+#pragma unroll
+  for (int i = 0; i < 6; ++i) stage_block_row(seg[i], xc, y0 + i, xi, xs);
+#pragma unroll
+  for (int i = 0; i < 6; ++i) tile_columns(seg[i], d[i]);
 }
 
 // The whole convolution of one block of 16 tiles in one work-item, for layers of CIN
@@ -256,13 +293,11 @@ __kernel void winograd_fused(CTENSOR(x), conv_images xi, conv_images oi, conv_ge
   __local float16 V[36 * CIN];
   for (int c = 0; c < CIN; ++c) {
     const __global float* xc = PTR(x) + n * xi.ns + c * xi.cs + t * xi.ts;
+#ifdef PREFETCH
+    if (c + 1 < CIN) prefetch_block_rows(xc + xi.cs, xi, ty * 4 - g.ph, x0 - g.pw);
+#endif
     float16 d[6][6], w[36];
-#pragma unroll
-    for (int i = 0; i < 6; ++i) {
-      float seg[BLOCK_SEG];
-      stage_block_row(seg, xc, ty * 4 - g.ph + i, xi, x0 - g.pw);
-      tile_columns(seg, d[i]);
-    }
+    block_rows(xc, xi, ty * 4 - g.ph, x0 - g.pw, d);
     transform_input(d, w);
 #pragma unroll
     for (int q = 0; q < 36; ++q) V[q * CIN + c] = w[q];

@@ -22,7 +22,8 @@ namespace bidacl::ops {
 // Winograd (kernels/conv_winograd.cl, 3×3 stride-1 layers on a CPU) and Gemm (im2col,
 // net/ops/conv_gemm.h): ob blocks their matrix products (kernels/conv_panels.cl); the
 // other fields go unused. fused (Winograd, one frame tap): one kernel per block of tiles
-// instead of three passes through global scratch (net/ops/conv_winograd.h).
+// instead of three passes through global scratch (net/ops/conv_winograd.h), which
+// prefetches each next channel's input rows where prefetch is not 0.
 struct ConvTile {
   int m = 64, n = 64, rm = 4, rn = 4;
   int workGroup() const { return (m / rm) * (n / rn); }

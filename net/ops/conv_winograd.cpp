@@ -73,7 +73,7 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
   const int tw = (l.oi.w + 3) / 4, th = (l.oi.h + 3) / 4, nblk = (tw + 15) / 16;
   auto fused = q.runtime->kernel("conv_winograd", "winograd_fused",
                                  epilogueOptions(act, l.res != nullptr) + " -DCIN=" + std::to_string(l.xi.c) +
-                                     " -DOB=" + std::to_string(p.ob));
+                                     " -DOB=" + std::to_string(p.ob) + (p.prefetch ? " -DPREFETCH" : ""));
   const ocl::Tensor& r = l.res ? *l.res : l.bias;
   return fused.launch(q, ocl::Range(nblk, th, l.oi.n * l.oi.t), ocl::Range(1, 1, 1), wait, l.x, l.xi, l.oi, g,
                       l.weights, l.bias, l.out, r, l.resNs);
