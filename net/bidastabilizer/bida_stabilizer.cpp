@@ -133,9 +133,10 @@ ocl::Tensor BiDAStabilizer::stabilize(ocl::Queue& q, const ocl::Tensor& disp, co
     tap(q, "backward_states", i, hb[i]);
   }
 
+  // F[0], the backward pass's last, is still in features.
   ocl::Tensor out(rt, {T, 1, H, W}), g;
   for (int64_t i = 0; i < T; ++i) {
-    extract(i);
+    if (i > 0) extract(i);
     if (i == 0) ops::fill(q, aligned, 0.f);
     else ops::warp(q, g, flows.forward.items(i - 1, 1), aligned);
     g = ocl::Tensor(rt, {1, kChannels, H, W});

@@ -11,9 +11,10 @@ namespace bidacl::net {
 // `forward_resblocks`) and the per-frame head (`fusion`, `conv_hr`, `conv_last`).
 //
 // Memory: the release keeps F and hb (48 channels per frame each) for the whole window.
-// Here only hb is kept; F[i] is recomputed in the forward pass (about a quarter more
-// temporal compute, one full set of 48-channel maps less), every other map exists for one
-// frame at a time, and hb[i] is released as soon as frame i's head has run.
+// Here only hb is kept; F[i] is recomputed in the forward pass for i > 0 (up to a
+// quarter more temporal compute, one full set of 48-channel maps less), every other map
+// exists for one frame at a time, and hb[i] is released as soon as frame i's head has
+// run.
 class BiDAStabilizer {
  public:
   static constexpr int kFlowIters = 4;  // SEA-RAFT-S's configuration
