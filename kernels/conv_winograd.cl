@@ -66,22 +66,22 @@ inline void transpose4x4(const float8 r[4], float8 o[4]) {
 // which the products ignore and the output transform's transposes undo. Columns 4
 // and 5 are columns 0 and 1 of the next tile: the same transposes of loads 4 later.
 // s[0 … 67] are read; tile_columns reads a private row, tile_columns_global a global one.
-#define DEFINE_TILE_COLUMNS(NAME, SPACE)                                                                    \
-  inline void NAME(SPACE const float* s, float16 c[6]) {                                                   \
-    float8 lo[4], hi[4], o[4], p[4];                                                                        \
-    _Pragma("unroll") for (int h = 0; h < 2; ++h) {                                                          \
-      _Pragma("unroll") for (int q = 0; q < 4; ++q) {                                                        \
-        lo[q] = vload8(0, s + 32 * h + 8 * q);                                                              \
-        hi[q] = vload8(0, s + 32 * h + 8 * q + 4);                                                          \
-      }                                                                                                     \
-      transpose4x4(lo, o);                                                                                  \
-      transpose4x4(hi, p);                                                                                  \
-      if (h == 0) {                                                                                         \
-        c[0].lo = o[0], c[1].lo = o[1], c[2].lo = o[2], c[3].lo = o[3], c[4].lo = p[0], c[5].lo = p[1];     \
-      } else {                                                                                              \
-        c[0].hi = o[0], c[1].hi = o[1], c[2].hi = o[2], c[3].hi = o[3], c[4].hi = p[0], c[5].hi = p[1];     \
-      }                                                                                                     \
-    }                                                                                                       \
+#define DEFINE_TILE_COLUMNS(NAME, SPACE)                                                                \
+  inline void NAME(SPACE const float* s, float16 c[6]) {                                                \
+    float8 lo[4], hi[4], o[4], p[4];                                                                    \
+    _Pragma("unroll") for (int h = 0; h < 2; ++h) {                                                     \
+      _Pragma("unroll") for (int q = 0; q < 4; ++q) {                                                   \
+        lo[q] = vload8(0, s + 32 * h + 8 * q);                                                          \
+        hi[q] = vload8(0, s + 32 * h + 8 * q + 4);                                                      \
+      }                                                                                                 \
+      transpose4x4(lo, o);                                                                              \
+      transpose4x4(hi, p);                                                                              \
+      if (h == 0) {                                                                                     \
+        c[0].lo = o[0], c[1].lo = o[1], c[2].lo = o[2], c[3].lo = o[3], c[4].lo = p[0], c[5].lo = p[1]; \
+      } else {                                                                                          \
+        c[0].hi = o[0], c[1].hi = o[1], c[2].hi = o[2], c[3].hi = o[3], c[4].hi = p[0], c[5].hi = p[1]; \
+      }                                                                                                 \
+    }                                                                                                   \
   }
 DEFINE_TILE_COLUMNS(tile_columns, __private)
 DEFINE_TILE_COLUMNS(tile_columns_global, __global)
@@ -120,6 +120,23 @@ inline void transform_input(const float16 d[6][6], float16 w[36]) {
   for (int i = 0; i < 6; ++i) B_T(bd[i], (w + 6 * i));  // (Bᵀ·d)·B, row by row
 }
 
+// The cache lines of columns x0 … x0+cols−1 of rows y0 … y0+5 of the plane xc (clamped
+// to the plane), for the next channel while this one is transformed: the rows one
+// work-item reads from a plane are too short for the hardware to see a stream, and
+// waiting on each miss cost up to a seventh of a layer's time (48→48 channels at
+// 256×512 on Zen 2, fused: 18.7 → 16.3 ms; 384→128 at 64×128, the input transform:
+// 5.9–5.1 → 5.0–4.2 ms). PREFETCH: the plan's (clang's builtin).
+#ifdef PREFETCH
+inline void prefetch_rows(const __global float* xc, conv_images xi, int y0, int x0, int cols) {
+  const int x = clamp(x0, 0, xi.w - 1);
+#pragma unroll
+  for (int i = 0; i < 6; ++i) {
+    const __global float* row = xc + clamp(y0 + i, 0, xi.h - 1) * xi.w;
+    for (int j = 0; j < cols; j += 16) __builtin_prefetch(row + min(x + j, xi.w - 1));
+  }
+}
+#endif
+
 // One work-item per (row of tiles, input channel): the row's six input rows staged
 // with their zero padding, then 16 tiles at a time as vector lanes. Rows of tiles are
 // the fastest index, so consecutive work-items read on down one channel plane (two of
@@ -135,6 +152,9 @@ __kernel void winograd_input(CTENSOR(x), conv_images xi, conv_images oi, conv_ge
   float seg[6][SEGW];
 #pragma unroll
   for (int i = 0; i < 6; ++i) stage_row(seg[i], xc, frameIn ? ty * 4 - g.ph + i : -1, xi, g.pw);
+#ifdef PREFETCH
+  if (frameIn && c + 1 < xi.c) prefetch_rows(xc + xi.cs, xi, ty * 4 - g.ph, 0, xi.w);
+#endif
   const int nblk = (tw + 15) / 16, panel = xi.c * 16, xiStride = nrows * nblk * panel;
   __global float* vr = PTR(v) + r * nblk * panel + c * 16;
   for (int b = 0; b < tw; b += 16) {
@@ -240,22 +260,6 @@ inline void stage_block_row(float seg[BLOCK_SEG], const __global float* xc, int 
   for (int j = 0; j < BLOCK_SEG; ++j) seg[j] = rowIn && xs + j >= 0 && xs + j < xi.w ? row[xs + j] : 0.0f;
 }
 
-// The cache lines of the next channel's block_rows, fetched while this one's are
-// transformed: the rows of one channel plane are too short for the hardware to see a
-// stream, and waiting on each miss cost a seventh of the layer's time (48→48 channels
-// at 256×512 on Zen 2: 18.7 → 16.3 ms). PREFETCH: the plan's (clang's builtin).
-#ifdef PREFETCH
-inline void prefetch_block_rows(const __global float* xc, conv_images xi, int y0, int xs) {
-  const int x = clamp(xs, 0, xi.w - 1);
-#pragma unroll
-  for (int i = 0; i < 6; ++i) {
-    const __global float* row = xc + clamp(y0 + i, 0, xi.h - 1) * xi.w;
-#pragma unroll
-    for (int j = 0; j < BLOCK_SEG; j += 16) __builtin_prefetch(row + min(x + j, xi.w - 1));
-  }
-}
-#endif
-
 // Rows ty·4 − ph … + 5 of the block of 16 tiles whose first input column is xs, as
 // tile_columns gives them. A block inside the input's columns reads its rows where they
 // are; one that meets the padding stages them all first (loading a row just stored in
@@ -294,7 +298,7 @@ __kernel void winograd_fused(CTENSOR(x), conv_images xi, conv_images oi, conv_ge
   for (int c = 0; c < CIN; ++c) {
     const __global float* xc = PTR(x) + n * xi.ns + c * xi.cs + t * xi.ts;
 #ifdef PREFETCH
-    if (c + 1 < CIN) prefetch_block_rows(xc + xi.cs, xi, ty * 4 - g.ph, x0 - g.pw);
+    if (c + 1 < CIN) prefetch_rows(xc + xi.cs, xi, ty * 4 - g.ph, x0 - g.pw, BLOCK_SEG);
 #endif
     float16 d[6][6], w[36];
     block_rows(xc, xi, ty * 4 - g.ph, x0 - g.pw, d);

@@ -93,7 +93,9 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
   const ocl::Tensor v = scratch.channels(0, vCount), m = scratch.channels(vCount, mCount);
   // The staged input row: every block of 16 tiles reads 68 columns from 4·(its first tile).
   const int segw = roundUp(std::max(64 * nblk + 4, l.xi.w + g.pw), 16);
-  auto input = rt.kernel("conv_winograd", "winograd_input", epilogueOptions(Act::None, false) + " -DSEGW=" + std::to_string(segw));
+  auto input = rt.kernel("conv_winograd", "winograd_input",
+                         epilogueOptions(Act::None, false) + " -DSEGW=" + std::to_string(segw) +
+                             (p.prefetch ? " -DPREFETCH" : ""));
   auto products = panelProducts(rt, p.ob, kt, Act::None, false, PanelLayout::Winograd);
   auto output = rt.kernel("conv_winograd", "winograd_output", epilogueOptions(act, l.res != nullptr));
   const ocl::Tensor& r = l.res ? *l.res : l.bias;
