@@ -64,6 +64,19 @@ TEST_CASE("a GPU is offered the direct plan and the tiles that fit it, and a det
   CHECK(ops::gpuDefault(dw, layer(384, 1, 7, 384), 4096).path == P::Depthwise);
 }
 
+TEST_CASE("the CPU planner fuses the Winograd layers whose transformed block fits local memory") {
+  const ops::CpuPaths pocl{true, true, 8, 512 * 1024};
+  CHECK(ops::choosePlan("CPU", layer(48, 48, 3), pocl).fused);
+  CHECK(ops::choosePlan("CPU", layer(256, 227, 3), pocl).fused);   // 36·227·64 bytes fit
+  CHECK_FALSE(ops::choosePlan("CPU", layer(256, 228, 3), pocl).fused);
+  ops::ConvShape frames = layer(32, 48, 3);
+  frames.kt = 3;  // taps over frames run in three passes
+  CHECK(ops::choosePlan("CPU", frames, pocl).path == P::Winograd);
+  CHECK_FALSE(ops::choosePlan("CPU", frames, pocl).fused);
+  CHECK_FALSE(ops::choosePlan("CPU", layer(48, 48, 3), {true, true, 8, 32 * 1024}).fused);
+  CHECK_FALSE(ops::choosePlan("CPU", layer(48, 48, 1), pocl).fused);  // not Winograd
+}
+
 TEST_CASE("a plan survives the cache's encoding, and a line that is not a plan is refused") {
   for (const ConvPlan& p : ops::gpuCandidates(layer(48, 96, 3), 1024, 32 * 1024)) {
     const auto back = ops::parsePlan(ops::encodePlan(p));
@@ -71,6 +84,15 @@ TEST_CASE("a plan survives the cache's encoding, and a line that is not a plan i
     CHECK(*back == p);
     CHECK(back->describe() == p.describe());
   }
+  ConvPlan fused = ops::choosePlan("CPU", layer(48, 48, 3), {true, true, 8, 512 * 1024});
+  REQUIRE(fused.path == P::Winograd);
+  CHECK(fused.fused);
+  CHECK(ops::parsePlan(ops::encodePlan(fused)) == fused);
+  // A line written before plans had the fused field reads as unfused.
+  const auto old = ops::parsePlan("4 16 6 1 1 1 48 64 64 4 4");
+  REQUIRE(old);
+  CHECK_FALSE(old->fused);
+  CHECK(old->path == P::Winograd);
   CHECK_FALSE(ops::parsePlan("3 1 8"));
   CHECK_FALSE(ops::parsePlan("tiled m64 n64"));
   CHECK_FALSE(ops::parsePlan("9 1 1 1 1 0 0 64 64 4 4"));
