@@ -4,8 +4,10 @@
 // 4×4 outputs is Y = Aᵀ[(G g Gᵀ) ⊙ (Bᵀ d B)]A: 36 multiplications instead of 144. Summed
 // over input channels, the 36 element-wise products become 36 independent matrix
 // products over (output channel × input channel): panel_products of
-// kernels/conv_panels.cl, whose panels the input transform writes. The host
-// transforms the weights (G g Gᵀ) once, at load (net/ops/conv_winograd.cpp).
+// kernels/conv_panels.cl, whose panels the input transform writes; or, where a block's
+// transformed input fits local memory, all three for one block in one work-item
+// (winograd_fused, at the end). The host transforms the weights (G g Gᵀ) once, at load
+// (net/ops/conv_winograd.cpp).
 //
 // A 3×3×KT kernel (KT > 1) sums KT such 2-D convolutions of neighbouring frames, so
 // its products are KT-tap convolutions over the frames of the transformed values.
@@ -262,8 +264,8 @@ inline void stage_block_row(float seg[BLOCK_SEG], const __global float* xc, int 
 
 // Rows ty·4 − ph … + 5 of the block of 16 tiles whose first input column is xs, as
 // tile_columns gives them. A block inside the input's columns reads its rows where they
-// are; one that meets the padding stages them all first (loading a row just stored in
-// pieces would wait on the store buffer).
+// are (48→48 channels at 256×512: 5–8 % less time than staging them); one that meets
+// the padding stages them with their zeros.
 inline void block_rows(const __global float* xc, conv_images xi, int y0, int xs, float16 d[6][6]) {
   if (xs >= 0 && xs + BLOCK_SEG <= xi.w) {
 #pragma unroll
