@@ -27,8 +27,14 @@ __kernel void warp_bilinear(CTENSOR(x), int x_ns, CTENSOR(flow), int flow_ns, in
   axis_taps16(grid_coordinate16(px + load16_clamped(f, x0, W), W), W, &xa, &xb, &wx0, &wx1);
   axis_taps16(grid_coordinate16((float)py + load16_clamped(f + plane, x0, W), H), H, &ya, &yb, &wy0, &wy1);
   const float16 w00 = wx0 * wy0, w01 = wx1 * wy0, w10 = wx0 * wy1, w11 = wx1 * wy1;
-  // One sample row pair for the whole block: each row is a gather16 of its columns.
+  // One sample row pair for the whole block: each row is a gather16 of its columns. Or
+  // two neighbouring pairs, the block's coordinates crossing one row: three gathers, and
+  // each lane takes its pair (a smooth vertical flow of a few pixels crosses rows inside
+  // many blocks, each of which otherwise loads its four taps lane by lane).
   const bool rows = all(ya == (int16)ya.s0) && all(yb == (int16)yb.s0);
+  const int top = hmin16(ya);
+  const bool rowPairs = !rows && all(yb == ya + 1) && all(ya <= top + 1);
+  const int16 upper = ya == top;
   const gather16 g = make_gather16(xa, xb, x0, W);
   const int16 i00 = ya * W + xa, i01 = ya * W + xb, i10 = yb * W + xa, i11 = yb * W + xb;
   __global const float* src = PTR(x) + n * x_ns + c0 * plane;
@@ -40,6 +46,13 @@ __kernel void warp_bilinear(CTENSOR(x), int x_ns, CTENSOR(flow), int flow_ns, in
       gather16_taps(src + ya.s0 * W, &g, &v00, &v01);
       gather16_taps(src + yb.s0 * W, &g, &v10, &v11);
       r = v00 * w00 + v01 * w01 + v10 * w10 + v11 * w11;
+    } else if (rowPairs) {
+      float16 a0, a1, b0, b1, c0, c1;
+      gather16_taps(src + top * W, &g, &a0, &a1);
+      gather16_taps(src + (top + 1) * W, &g, &b0, &b1);
+      gather16_taps(src + (top + 2) * W, &g, &c0, &c1);
+      r = select(b0, a0, upper) * w00 + select(b1, a1, upper) * w01 + select(c0, b0, upper) * w10 +
+          select(c1, b1, upper) * w11;
     } else {
       r = load16_at(src, i00) * w00 + load16_at(src, i01) * w01 + load16_at(src, i10) * w10 +
           load16_at(src, i11) * w11;

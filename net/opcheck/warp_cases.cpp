@@ -56,7 +56,8 @@ std::vector<OpCase> warpCases() {
   // Blocks whose 16 pixels sample one pair of rows (the 2-D warp's shifted-load path):
   // uniform flows, some leaving the image, and gently sloped ones over 20 channels (two
   // channel blocks).
-  for (float slope : {0.f, 0.02f})
+  // Steeper ones cross one row inside a block (its three-row path).
+  for (float slope : {0.f, 0.02f, 0.05f})
     cases.push_back(warpCase(false, "row-aligned flow, slope " + std::to_string(slope), input({2, 20, 13, 50}),
                              smooth({2, 2, 13, 50}, 12.f, slope, 0.f), output({2, 20, 13, 50}), true));
   // Views everywhere: x = channels 1..3 of 6, flow = channels 2..3 of 5, out = channels
