@@ -16,7 +16,8 @@ bool eligible(const ConvShape& s);
 // 16 tiles transformed, multiplied and transformed back by one work-item, its 36·C
 // transformed input vectors in local memory (localBytes: the device's). On Zen 2 with
 // PoCL (512 KiB of local memory: C ≤ 227) it took 0.5–0.7× the three passes' time on
-// the networks' layers, from 16×32 to 256×512 pixels and 16 to 192 channels.
+// the networks' layers of 16 to 192 channels from 16×32 to 256×512 pixels, all but the
+// smallest: 64→64 at 16×32 (four work-items) 1.2×.
 bool fusable(const ConvShape& s, size_t localBytes);
 size_t fusedLocalBytes(int inChannels);
 
