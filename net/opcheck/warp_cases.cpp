@@ -55,8 +55,7 @@ std::vector<OpCase> warpCases() {
       warpCase(false, "smooth flow", input({2, 3, 21, 45}), smooth({2, 2, 21, 45}, 10.f, 0.2f, 0.5f), output({2, 3, 21, 45}), true));
   // Blocks whose 16 pixels sample one pair of rows (the 2-D warp's shifted-load path):
   // uniform flows, some leaving the image, and gently sloped ones over 20 channels (two
-  // channel blocks).
-  // Steeper ones cross one row inside a block (its three-row path).
+  // channel blocks); the steepest crosses one row inside blocks (the three-row path).
   for (float slope : {0.f, 0.02f, 0.05f})
     cases.push_back(warpCase(false, "row-aligned flow, slope " + std::to_string(slope), input({2, 20, 13, 50}),
                              smooth({2, 2, 13, 50}, 12.f, slope, 0.f), output({2, 20, 13, 50}), true));

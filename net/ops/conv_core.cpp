@@ -78,8 +78,12 @@ std::vector<float> pack(const std::vector<float>& w, int key, int outChannels, i
   return key < 0 ? winograd::transformWeights(w, outChannels, cin, taps / 9, -key) : w;
 }
 
-void validate(const ConvPlan& p, const ConvGeometry& g, int outChannels, int cin, const char* name) {
+// localBytes: the device's local memory, which a fused Winograd plan needs.
+void validate(const ConvPlan& p, const ConvGeometry& g, int outChannels, int cin, size_t localBytes,
+              const char* name) {
   const bool depthwise = g.groups > 1 && g.groups == outChannels && cin == 1;
+  const ConvShape shape{outChannels, cin, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw};
+  require(!p.fused || p.path == ConvPlan::Path::Winograd, name, "only a Winograd plan runs fused: " + p.describe());
   switch (p.path) {
     case ConvPlan::Path::Generic: break;
     case ConvPlan::Path::Tiled:
@@ -89,12 +93,14 @@ void validate(const ConvPlan& p, const ConvGeometry& g, int outChannels, int cin
               name, "the tiled plan's tile does not divide its work-group: " + p.describe());
       break;
     case ConvPlan::Path::Winograd:
-      require(winograd::eligible({outChannels, cin, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw}), name,
-              "the Winograd path takes ungrouped 3×3 convolutions of stride 1");
+      require(winograd::eligible(shape), name, "the Winograd path takes ungrouped 3×3 convolutions of stride 1");
       require(p.vw >= 1 && p.ob >= 1, name, "empty block in plan");
+      require(!p.fused || winograd::fusable(shape, localBytes), name,
+              "a fused plan takes one frame tap and " + std::to_string(winograd::fusedLocalBytes(cin)) +
+                  " bytes of local memory; the device has " + std::to_string(localBytes));
       break;
     case ConvPlan::Path::Gemm:
-      require(gemm::eligible({outChannels, cin, g.groups, g.kt, g.kh, g.kw, g.st, g.sh, g.sw}), name,
+      require(gemm::eligible(shape), name,
               "the gemm path takes ungrouped stride-1 convolutions of one kernel row or column");
       require(p.ob >= 1, name, "empty block in plan");
       break;
@@ -145,13 +151,7 @@ ConvCore::ConvCore(ocl::Runtime& rt, std::string op, int outChannels, int inChan
   const CpuPaths paths{anyPath || mode.path == ConvPlan::Path::Winograd, anyPath || mode.path == ConvPlan::Path::Gemm,
                        static_cast<int>(rt.device().floatVectorWidth), rt.device().localMemBytes};
   if (forced || rt.device().type != "GPU") fixed_ = forced ? *forced : choosePlan(rt.device().type, shape, paths);
-  if (fixed_) validate(*fixed_, g, outChannels, cin_, name);
-  require(!fixed_ || !fixed_->fused ||
-              (fixed_->path == ConvPlan::Path::Winograd && winograd::fusable(shape, rt.device().localMemBytes)),
-          name,
-          "a fused plan is a Winograd plan of one frame tap, here needing " +
-              std::to_string(winograd::fusedLocalBytes(cin_)) + " bytes of local memory; the device has " +
-              std::to_string(rt.device().localMemBytes));
+  if (fixed_) validate(*fixed_, g, outChannels, cin_, rt.device().localMemBytes, name);
 
   // Padded to the widest output channel block any plan reads unchecked.
   std::vector<float> b(ceilDiv(outChannels, 64) * 64, 0.f);

@@ -38,7 +38,6 @@ std::pair<Dims4, int> checkLocal(const char* op, const Tensor& left, const Tenso
 std::string windowOption(CorrWindow w) {
   return w == CorrWindow::Row1x9 ? "-DWIN_H=1 -DWIN_W=9" : "-DWIN_H=3 -DWIN_W=3";
 }
-constexpr int kPixelBlock = 16;  // pixels per work-item of kernels/local_correlation.cl
 
 // Every level must keep at least one position along each pooled extent.
 void requireLevels(const char* op, int levels, int extent, const char* what) {
@@ -104,7 +103,7 @@ template <class Launch>
   const char* op = "localCorrelation";
   const auto [l, maps] = checkLocal(op, left, right, out);
   auto k = q.runtime->kernel("local_correlation", "local_correlation", windowOption(window));
-  const int blocks = (l.w + kPixelBlock - 1) / kPixelBlock;
+  const int blocks = static_cast<int>(pixelBlocks(l.w));
   return k.launch(q, ocl::Range(blocks, l.h, l.n * maps), ocl::Range(std::min(blocks, 4), 1, 1), wait, left,
                   strideArg(left, op), right, strideArg(right, op), out, strideArg(out, op), cl_int(l.n), cl_int(l.c),
                   cl_int(l.h), cl_int(l.w));
@@ -120,7 +119,7 @@ template <class Launch>
               std::to_string(l.h) + "," + std::to_string(l.w) + ")");
   requireNoOverlap(op, disp, out, "disp");
   auto k = q.runtime->kernel("local_correlation", "warp_local_correlation", windowOption(window));
-  const int blocks = (l.w + kPixelBlock - 1) / kPixelBlock;
+  const int blocks = static_cast<int>(pixelBlocks(l.w));
   return k.launch(q, ocl::Range(blocks, l.h, l.n * maps), ocl::Range(std::min(blocks, 4), 1, 1), wait, left,
                   strideArg(left, op), right, strideArg(right, op), disp, strideArg(disp, op), out, strideArg(out, op),
                   cl_int(l.n), cl_int(l.c), cl_int(l.h), cl_int(l.w));
@@ -159,7 +158,7 @@ CorrPyramid allPairsPyramid(Queue& q, const Tensor& f1, const Tensor& f2, int le
   auto k = q.runtime->kernel("correlation", "corr_lookup", kOptions);
   return eachLevel(levels, wait, [&](int i, const Events& w) {
     const Tensor& v = pyramid.levels[i];
-    return k.launch(q, ocl::Range((f.w + 15) / 16, f.h, f.n), ocl::Range(1, 1, 1), w, v, flow, strideArg(flow, op),
+    return k.launch(q, ocl::Range(pixelBlocks(f.w), f.h, f.n), ocl::Range(1, 1, 1), w, v, flow, strideArg(flow, op),
                     out, strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(v.dim(2), op), asInt(v.dim(3), op),
                     cl_int(i));
   });
@@ -245,7 +244,7 @@ RowCorrPyramid rowPyramid(Queue& q, const Tensor& left, const Tensor& right, int
   auto k = q.runtime->kernel("correlation", "row_lookup", kOptions);
   return eachLevel(levels, wait, [&](int i, const Events& w) {
     const Tensor& v = pyramid.levels[i];
-    return k.launch(q, ocl::Range((f.w + 15) / 16, f.h, f.n), ocl::Range(1, 1, 1), w, v, flow, strideArg(flow, op),
+    return k.launch(q, ocl::Range(pixelBlocks(f.w), f.h, f.n), ocl::Range(1, 1, 1), w, v, flow, strideArg(flow, op),
                     out, strideArg(out, op), cl_int(f.h), cl_int(f.w), asInt(v.dim(3), op), cl_int(i));
   });
 }

@@ -6,9 +6,6 @@
 #include "net/ops/shape_check.h"
 
 namespace bidacl::ops {
-namespace {
-size_t blocks16(int w) { return (static_cast<size_t>(w) + 15) / 16; }
-}  // namespace
 
 ::cl::Event groupwiseCorrelation(Queue& q, const Tensor& left, const Tensor& right, const Tensor& out, int groups,
                                  const Events& wait) {
@@ -27,7 +24,7 @@ size_t blocks16(int w) { return (static_cast<size_t>(w) + 15) / 16; }
   requireNoOverlap(op, right, out, "right");
   const int D = asInt(out.dim(2), op);
   auto k = q.runtime->kernel("cost_volume", "gwc_volume", "-DCPG=" + std::to_string(l.c / groups));
-  return k.launch(q, ocl::Range(blocks16(l.w), l.h, size_t(l.n) * groups), ocl::Range(1, 1, 1), wait, left,
+  return k.launch(q, ocl::Range(pixelBlocks(l.w), l.h, size_t(l.n) * groups), ocl::Range(1, 1, 1), wait, left,
                   strideArg(left, op), right, strideArg(right, op), out, cl_int(groups), cl_int(D), cl_int(l.h),
                   cl_int(l.w));
 }
@@ -48,7 +45,7 @@ size_t blocks16(int w) { return (static_cast<size_t>(w) + 15) / 16; }
           op, "volume partially overlaps the output");
   const int D = asInt(volume.dim(2), op), H = asInt(volume.dim(3), op), W = asInt(volume.dim(4), op);
   auto k = q.runtime->kernel("cost_volume", "scale_frames");
-  return k.launch(q, ocl::Range(blocks16(W), H, size_t(volume.dim(0) * volume.dim(1)) * D), ocl::Range(1, 1, 1), wait,
+  return k.launch(q, ocl::Range(pixelBlocks(W), H, size_t(volume.dim(0) * volume.dim(1)) * D), ocl::Range(1, 1, 1), wait,
                   volume, strideArg(volume, op), scale, out, strideArg(out, op), asInt(volume.dim(1), op), cl_int(D),
                   cl_int(H), cl_int(W));
 }

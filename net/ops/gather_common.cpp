@@ -27,4 +27,6 @@ size_t rowLocal(int width) {
   return ocl::roundUp(static_cast<size_t>(width), 8);
 }
 
+size_t pixelBlocks(int width) { return (static_cast<size_t>(width) + 15) / 16; }
+
 }  // namespace bidacl::ops

@@ -23,4 +23,8 @@ cl_int strideArg(const ocl::Tensor& t, const char* op);
 // small maps do not launch mostly idle work-items.
 size_t rowLocal(int width);
 
+// Work-items along a row of `width` pixels for the explicitly vectorised gathers, 16
+// pixels each (the last one may overlap its neighbour: block_start in common.cl).
+size_t pixelBlocks(int width);
+
 }  // namespace bidacl::ops

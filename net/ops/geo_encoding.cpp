@@ -55,7 +55,7 @@ GeoEncodingPyramid geoEncodingPyramid(Queue& q, const Tensor& geoVolume, const T
   ::cl::Event e;
   for (int i = 0; i < levels; ++i) {
     const Tensor& corr = pyramid.corr.levels[i];
-    e = k.launch(q, ocl::Range((w + 15) / 16, h, n), ocl::Range(1, 1, 1), i == 0 ? wait : Events{}, pyramid.geo[i],
+    e = k.launch(q, ocl::Range(pixelBlocks(w), h, n), ocl::Range(1, 1, 1), i == 0 ? wait : Events{}, pyramid.geo[i],
                  asInt(pyramid.geo[i].dim(2), op), corr, asInt(corr.dim(3), op), disp, strideArg(disp, op), out,
                  strideArg(out, op), cl_int(h), cl_int(w), cl_int(i));
   }

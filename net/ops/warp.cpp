@@ -9,7 +9,6 @@ namespace bidacl::ops {
 namespace {
 
 constexpr int kChannelBlock = 16;  // WARP_BLOCK of kernels/warp.cl
-constexpr int kPixelBlock = 16;    // pixels per work-item of both kernels
 
 ::cl::Event launchWarp(const char* op, const char* kernel, bool horizontal, Queue& q, const Tensor& x,
                        const Tensor& flow, const Tensor& out, const Events& wait) {
@@ -25,7 +24,7 @@ constexpr int kPixelBlock = 16;    // pixels per work-item of both kernels
           "flow batch " + std::to_string(fd.n) + " does not divide x batch " + std::to_string(xd.n));
   requireNoOverlap(op, x, out, "x");
   auto k = q.runtime->kernel("warp", kernel);
-  const int blocks = (xd.w + kPixelBlock - 1) / kPixelBlock;
+  const int blocks = static_cast<int>(pixelBlocks(xd.w));
   const ocl::Range local(std::min(blocks, 4), 1, 1);
   if (horizontal)
     return k.launch(q, ocl::Range(blocks, xd.h, xd.n), local, wait, x, strideArg(x, op), flow, strideArg(flow, op),
