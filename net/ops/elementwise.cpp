@@ -10,12 +10,13 @@ constexpr size_t kLocal = 64;
 
 // The (item, batch) grid of an elementwise map over tensors of one shape: when all are
 // contiguous it is one item of count() elements (one long row keeps PoCL's
-// work-groups full); when any is a strided view, dim(0) items of itemCount().
+// work-groups full); when any is a strided view, dim(0) items of itemCount(). A
+// work-item maps a run of 16 elements of an item (kernels/elementwise.cl).
 struct Grid {
   bool flat;
   cl_int item;
   size_t items;
-  ocl::Range range() const { return ocl::Range(static_cast<size_t>(item), items); }
+  ocl::Range range() const { return ocl::Range((static_cast<size_t>(item) + 15) / 16, items); }
   cl_int stride(const Tensor& t) const { return static_cast<cl_int>(flat ? t.count() : t.batchStride()); }
 };
 
