@@ -54,14 +54,17 @@ DEFINE_ACTIVATE(float16)
 // vector width: 6 with AVX2's 16 registers). u is packed [items][O/OB][wc][KT][OB]
 // (zeros past O) and the panels hold its channels c0 … c0+C−1; blocks: panels per
 // frame; inFrames = outFrames + KT − 1.
-// LAYOUT 0 stores the sums at m[((ξ·O + o)·outFrames + f)·blocks·16 + 16·b + lane].
+// LAYOUT 0 reads the first C channels of panels of vc channels (v a view from the first
+// channel read: two layers over different channels of one input share its transformed
+// panels, net/ops/conv_winograd.h) and stores the sums at
+// m[((ξ·O + o)·outFrames + f)·blocks·16 + 16·b + lane]; LAYOUT 1, 2 and 3 ignore vc.
 // LAYOUT 1, 2 and 3 (one item, one frame, taps in the panels) sum into image (n, t)
 // of oi: the first chunk of channels adds the bias, later ones what is there, the last
 // one the residual and the activation. Block b0 + b holds pixels 16·(b0 + b) + lane
 // (< pixels, rows contiguous) in layout 1; columns 16·j + lane (< oi.w) of row i in
 // layout 2, b0 + b = i·⌈oi.w/16⌉ + j; and in layout 3 the same columns of row
 // STRIP·g + r (< oi.h), b0 + b = (g·⌈oi.w/16⌉ + j)·STRIP + r.
-__kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, int c0, int O, int blocks,
+__kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, int c0, int O, int blocks, int vc,
                              int inFrames, int outFrames, CTENSOR(bias), CTENSOR(res), int res_ns, conv_images oi,
                              int n, int t, int b0, int first, int last) {
   const int ob = get_global_id(0), b = get_global_id(1), z = get_global_id(2);
@@ -76,7 +79,7 @@ __kernel void panel_products(CTENSOR(v), CTENSOR(u), TENSOR(m), int C, int wc, i
   const __global float* vp = PTR(v) + ((b / STRIP) * C * STRIP_ROWS + b % STRIP) * 16;
 #define PANEL_AT(c, kt) (vp + ((c) * STRIP_ROWS + (kt)) * 16)
 #else
-  const int panel = C * 16, frame = blocks * panel;
+  const int panel = vc * 16, frame = blocks * panel;
   const __global float* vp = PTR(v) + (xi * inFrames + f) * frame + b * panel;
 #define PANEL_AT(c, kt) (vp + (kt) * frame + (c) * 16)
 #endif

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "net/reference/conv.h"
+#include "net/reference/copy.h"
 
 namespace bidacl::opcheck {
 namespace {
@@ -76,6 +77,38 @@ OpCase convCase(std::string op, std::string name, const ConvSpec& s) {
             return Hosts{ref::conv3d(h[0], h[1], h[2], strides(s), pads(s), s.groups, s.act, s.residual ? &h[3] : nullptr)};
           },
           s.inSmall, winogradOnCpu(s) ? 4e-5 : 1e-5, {2.0 * fan * ocl::shapeCount(os)}};
+}
+
+OpCase besideCase(std::string name, const ConvSpec& s, int c0, int otherOut, ops::Act otherAct) {
+  const int64_t C = s.x[1], taps = s.w[2] * s.w[3];
+  const float bound = 1.f / std::sqrt(static_cast<float>(C * taps)), bound2 = 1.f / std::sqrt(static_cast<float>((C - c0) * taps));
+  const ocl::Shape os = outputShape(s), ws2 = {otherOut, C - c0, s.w[2], s.w[3]};
+  ocl::Shape os2 = os;
+  os2[1] = otherOut;
+  using Pair = std::shared_ptr<std::pair<ops::Conv2d, ops::Conv2d>>;
+  return {"Conv2dBeside", std::move(name),
+          {input(s.x), input(s.w, -bound, bound), input({s.w[0]}, -0.5f, 0.5f), input(ws2, -bound2, bound2),
+           input({otherOut}, -0.5f, 0.5f), input(os2)},
+          {output(os), output(os2)},
+          [s, c0, otherAct](DeviceIo& io) {
+            if (!io.cache.has_value()) {
+              ops::Conv2dOptions o;
+              o.plan = s.plan;
+              io.cache = std::make_shared<std::pair<ops::Conv2d, ops::Conv2d>>(
+                  ops::Conv2d(io.rt, io.host[1], io.host[2], o), ops::Conv2d(io.rt, io.host[3], io.host[4], o));
+            }
+            const auto& layers = *std::any_cast<Pair&>(io.cache);
+            layers.first.forwardBeside(io.q, io.in[0], io.out[0], s.act, nullptr, layers.second, c0, io.out[1],
+                                       otherAct, &io.in[5]);
+            io.note = layers.first.plan(s.x).describe();
+          },
+          [s, c0, otherAct](const Hosts& h) {
+            const HostTensor rest = ref::channelSlice(h[0], c0, h[0].dim(1) - c0);
+            return Hosts{ref::conv3d(h[0], h[1], h[2], strides(s), pads(s), 1, s.act, nullptr),
+                         ref::conv3d(rest, h[3], h[4], strides(s), pads(s), 1, otherAct, &h[5])};
+          },
+          s.inSmall, winogradOnCpu(s) ? 4e-5 : 1e-5,
+          {2.0 * taps * (C * s.w[0] + (C - c0) * otherOut) * ocl::shapeCount(os) / s.w[0]}};
 }
 
 }  // namespace bidacl::opcheck

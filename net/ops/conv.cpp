@@ -151,6 +151,26 @@ ConvPlan ConvLayer::plan(const ocl::Shape& input) const {
                    wait);
 }
 
+::cl::Event ConvLayer::forwardBeside(Queue& q, const Tensor& x, const Tensor& out, Act act, const Tensor* residual,
+                                     const ConvLayer& other, int c0, const Tensor& otherOut, Act otherAct,
+                                     const Tensor* otherResidual, const Events& wait) const {
+  require(c0 > 0 && c0 < in_ && x.rank() == s_.rank && x.dim(1) == in_, s_.op,
+          "a layer beside one of " + std::to_string(in_) + " input channels reads channels c0 … of its input, c0 " +
+              std::to_string(c0) + ", input " + ocl::shapeString(x.shape()));
+  const Tensor rest = x.channels(c0, in_ - c0);
+  requireRank(s_.op, x, s_.rank, "input");
+  checkForward(s_.op, x, out, residual, s_.rank, in_, outputShape(x.shape()));
+  checkForward(other.s_.op, rest, otherOut, otherResidual, other.s_.rank, other.in_, other.outputShape(rest.shape()));
+  const Folded f = fold(x.shape(), &x, &out), f2 = other.fold(rest.shape(), &rest, &otherOut);
+  if (s_.fold != other.s_.fold || !core_.sharesInput(other.core_, f.x, f.out, f2.out)) {
+    forward(q, x, out, act, residual, wait);
+    return other.forward(q, rest, otherOut, otherAct, otherResidual);
+  }
+  const auto stride = [&](const Tensor* t) { return t ? asInt(t->batchStride(), s_.op) : 0; };
+  return core_.runBeside(q, x, f.x, out, f.out, act, residual, stride(residual),
+                         {other.core_, c0, otherOut, f2.out, otherAct, otherResidual, stride(otherResidual)}, wait);
+}
+
 Conv2d::Conv2d(ocl::Runtime& rt, const ref::HostTensor& weight, const ref::HostTensor& bias, Conv2dOptions opt)
     : ConvLayer(rt, "Conv2d", 4, weight, bias, {{1, 1, 1}, {1, opt.sh, opt.sw}, {0, opt.ph, opt.pw}}, opt.groups,
                 opt.plan) {}

@@ -37,6 +37,14 @@ class ConvLayer {
   ConvPlan plan(const ocl::Shape& input) const;
   ::cl::Event forward(Queue& q, const Tensor& x, const Tensor& out, Act act = Act::None,
                       const Tensor* residual = nullptr, const Events& wait = {}) const;
+  // forward, and other.forward(x.channels(c0, …), otherOut, otherAct, otherResidual): a
+  // second layer of the same kernel, stride and padding over the input's last channels.
+  // Where both take the Winograd path and this one its staged passes, the second
+  // multiplies this layer's transformed input instead of transforming those channels
+  // again (winograd::Companion).
+  ::cl::Event forwardBeside(Queue& q, const Tensor& x, const Tensor& out, Act act, const Tensor* residual,
+                            const ConvLayer& other, int c0, const Tensor& otherOut, Act otherAct,
+                            const Tensor* otherResidual, const Events& wait = {}) const;
 
   int inChannels() const { return in_; }
   int outChannels() const { return out_; }

@@ -187,6 +187,27 @@ ConvPlan ConvCore::plan(const ConvImages& xi, const ConvImages& oi) const {
   return launch(q, p, x, xi, out, oi, act, res, resNs, wait);
 }
 
+bool ConvCore::sharesInput(const ConvCore& other, const ConvImages& xi, const ConvImages& oi,
+                           const ConvImages& otherOi) const {
+  const ConvGeometry& a = g_;
+  const ConvGeometry& b = other.g_;
+  const bool sameGeometry = a.kt == b.kt && a.kh == b.kh && a.kw == b.kw && a.st == b.st && a.sh == b.sh &&
+                            a.sw == b.sw && a.pt == b.pt && a.ph == b.ph && a.pw == b.pw && a.groups == b.groups;
+  const bool sameExtent = oi.n == otherOi.n && oi.t == otherOi.t && oi.h == otherOi.h && oi.w == otherOi.w;
+  // Only fixed plans: a GPU's are chosen per shape by measurement.
+  return fixed_ && other.fixed_ && sameGeometry && sameExtent && other.cin_ < cin_ &&
+         winograd::takesCompanion(plan(xi, oi)) && other.plan(xi, otherOi).path == ConvPlan::Path::Winograd;
+}
+
+::cl::Event ConvCore::runBeside(ocl::Queue& q, const ocl::Tensor& x, const ConvImages& xi, const ocl::Tensor& out,
+                                const ConvImages& oi, Act act, const ocl::Tensor* res, int resNs, const Beside& b,
+                                const ocl::Events& wait) const {
+  const ConvPlan p = plan(xi, oi), p2 = b.other.plan(xi, b.oi);
+  const ConvLaunch second{x, xi, b.other.weightsFor(p2), b.other.bias_, b.out, b.oi, b.res, b.resNs};
+  const winograd::Companion companion{p2, b.act, second, b.c0};
+  return winograd::run(q, p, g_, act, {x, xi, weightsFor(p), bias_, out, oi, res, resNs}, wait, &companion);
+}
+
 // A GPU's plan for this shape class: the class is the layer and the output's size in
 // powers of two, so one measurement serves a range of frame sizes.
 ConvPlan ConvCore::choose(const ConvImages& xi, const ConvImages& oi, Act act, bool hasRes) const {

@@ -63,6 +63,24 @@ class ConvCore {
   ::cl::Event run(ocl::Queue& q, const ocl::Tensor& x, const ConvImages& xi, const ocl::Tensor& out,
                   const ConvImages& oi, Act act, const ocl::Tensor* res, int resNs,
                   const ocl::Events& wait) const;
+  // What `other` writes beside this layer's run: its output (folded as oi) and epilogue.
+  struct Beside {
+    const ConvCore& other;
+    int c0;  // it reads channels c0 … of this layer's input
+    const ocl::Tensor& out;
+    const ConvImages& oi;
+    Act act;
+    const ocl::Tensor* res;
+    int resNs;
+  };
+  // Whether runBeside can run `other` over channels c0 … of a launch from xi to oi from
+  // this layer's transformed input: both on the Winograd path, this one staged (not
+  // fused), one geometry, outputs of one extent (winograd::Companion).
+  bool sharesInput(const ConvCore& other, const ConvImages& xi, const ConvImages& oi, const ConvImages& otherOi) const;
+  // run, and b.other's convolution from the same transformed input (sharesInput).
+  ::cl::Event runBeside(ocl::Queue& q, const ocl::Tensor& x, const ConvImages& xi, const ocl::Tensor& out,
+                        const ConvImages& oi, Act act, const ocl::Tensor* res, int resNs, const Beside& b,
+                        const ocl::Events& wait) const;
 
  private:
   // A GPU's plan for this launch's shape class (conv_tuner.h).

@@ -85,7 +85,7 @@ bool eligible(const ConvShape& s) {
           const bool final = c0 + nc == C;
           done = (final ? last : inner)
                      .launch(q, ocl::Range(nob, nb, 1), ocl::Range(1, 1, 1), {}, panels, l.weights, l.out, nc,
-                             cl_int{C}, c0, cl_int{O}, nb, cl_int{1}, cl_int{1}, l.bias, r, l.resNs, l.oi, n, t, b0,
+                             cl_int{C}, c0, cl_int{O}, nb, nc, cl_int{1}, cl_int{1}, l.bias, r, l.resNs, l.oi, n, t, b0,
                              cl_int{c0 == 0}, cl_int{final});
         }
   return done;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 
 namespace bidacl::ops::winograd {
 namespace {
@@ -31,6 +32,33 @@ Chunk chunkFor(int C, int O, int kt, int tw, int th, int outFrames) {
   const int64_t rows = budget / (static_cast<int64_t>(C) * kt + O);
   return {1, static_cast<int>(std::clamp<int64_t>(rows, 1, th))};
 }
+
+// The products of one chunk (v: its panels of vc channels, from the first channel read)
+// and their output transform into the chunk's tiles of l.out.
+struct ChunkPass {
+  ocl::Kernel products, output;
+  const ConvLaunch& l;
+  cl_int C, nob, kt;
+
+  ChunkPass(ocl::Runtime& rt, const ConvPlan& p, Act act, const ConvLaunch& launch, int taps, int channels)
+      : products(panelProducts(rt, p.ob, taps, Act::None, false, PanelLayout::Winograd)),
+        output(rt.kernel("conv_winograd", "winograd_output", epilogueOptions(act, launch.res != nullptr))),
+        l(launch),
+        C(channels),
+        nob((launch.oi.c + p.ob - 1) / p.ob),
+        kt(taps) {}
+
+  ::cl::Event run(ocl::Queue& q, const ocl::Tensor& v, cl_int vc, const ocl::Tensor& m, cl_int n, cl_int t0,
+                  cl_int ty0, cl_int nf, cl_int nty, cl_int blocks) {
+    const cl_int O = l.oi.c, out = nf * nty;
+    products.launch(q, ocl::Range(nob, blocks, kPositions * nf), ocl::Range(1, 1, 1), {}, v, l.weights, m, C, C,
+                    cl_int{0}, O, blocks, vc, nf + kt - 1, nf, l.bias, l.bias, cl_int{0}, l.oi, cl_int{0},
+                    cl_int{0}, cl_int{0}, cl_int{1}, cl_int{1});
+    const ocl::Tensor& r = l.res ? *l.res : l.bias;
+    return output.launch(q, ocl::Range(out, O), ocl::Range(1, 1), {}, m, l.oi, l.bias, l.out, r, l.resNs, n, t0,
+                         ty0, nty, out);
+  }
+};
 }  // namespace
 
 bool eligible(const ConvShape& s) {
@@ -79,41 +107,44 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
                       l.weights, l.bias, l.out, r, l.resNs);
 }
 
+bool takesCompanion(const ConvPlan& p) { return p.path == ConvPlan::Path::Winograd && !p.fused; }
+
+
 ::cl::Event run(ocl::Queue& q, const ConvPlan& p, const ConvGeometry& g, Act act, const ConvLaunch& l,
-                const ocl::Events& wait) {
+                const ocl::Events& wait, const Companion* companion) {
   if (p.fused) return runFused(q, p, g, act, l, wait);
   const int C = l.xi.c, O = l.oi.c, tw = (l.oi.w + 3) / 4, th = (l.oi.h + 3) / 4, kt = g.kt;
+  const int O2 = companion ? companion->launch.oi.c : 0;
   const int nblk = (tw + 15) / 16;
-  const Chunk chunk = chunkFor(C, O, kt, 16 * nblk, th, l.oi.t);
+  const Chunk chunk = chunkFor(C, O + O2, kt, 16 * nblk, th, l.oi.t);
   ocl::Runtime& rt = *q.runtime;
-  // V, then M, in one scratch of the shared size.
+  // V, then M (and the companion's M), in one scratch of the shared size.
   const int64_t most = int64_t{kPositions} * chunk.rows * 16 * nblk;
-  const int64_t vCount = most * C * (chunk.frames + kt - 1), mCount = most * O * chunk.frames;
-  const ocl::Tensor scratch = ocl::Tensor(rt, {1, std::max(kPanelChunkFloats, vCount + mCount)});
+  const int64_t vCount = most * C * (chunk.frames + kt - 1), mCount = most * O * chunk.frames,
+                m2Count = most * O2 * chunk.frames;
+  const ocl::Tensor scratch = ocl::Tensor(rt, {1, std::max(kPanelChunkFloats, vCount + mCount + m2Count)});
   const ocl::Tensor v = scratch.channels(0, vCount), m = scratch.channels(vCount, mCount);
   // The staged input row: every block of 16 tiles reads 68 columns from 4·(its first tile).
   const int segw = roundUp(std::max(64 * nblk + 4, l.xi.w + g.pw), 16);
   auto input = rt.kernel("conv_winograd", "winograd_input",
                          epilogueOptions(Act::None, false) + " -DSEGW=" + std::to_string(segw) +
                              (p.prefetch ? " -DPREFETCH" : ""));
-  auto products = panelProducts(rt, p.ob, kt, Act::None, false, PanelLayout::Winograd);
-  auto output = rt.kernel("conv_winograd", "winograd_output", epilogueOptions(act, l.res != nullptr));
-  const ocl::Tensor& r = l.res ? *l.res : l.bias;
-  const cl_int nob = (O + p.ob - 1) / p.ob;
+  ChunkPass main(rt, p, act, l, kt, C);
+  std::optional<ChunkPass> second;
+  if (companion) second.emplace(rt, companion->plan, companion->act, companion->launch, kt, C - companion->c0);
   ::cl::Event last;
   ocl::Events first = wait;
   for (cl_int n = 0; n < l.oi.n; ++n)
     for (cl_int t0 = 0; t0 < l.oi.t; t0 += chunk.frames)
       for (cl_int ty0 = 0; ty0 < th; ty0 += chunk.rows) {
         const cl_int nf = std::min(chunk.frames, l.oi.t - t0), nty = std::min(chunk.rows, th - ty0);
-        const cl_int in = (nf + kt - 1) * nty, out = nf * nty, blocks = nty * nblk;
+        const cl_int in = (nf + kt - 1) * nty, blocks = nty * nblk;
         input.launch(q, ocl::Range(in, C), ocl::Range(1, 1), first, l.x, l.xi, l.oi, g, v, n, t0 - g.pt, ty0, nty, in);
         first.clear();
-        products.launch(q, ocl::Range(nob, blocks, kPositions * nf), ocl::Range(1, 1, 1), {}, v, l.weights, m,
-                        cl_int{C}, cl_int{C}, cl_int{0}, cl_int{O}, blocks, nf + kt - 1, nf, l.bias, l.bias,
-                        cl_int{0}, l.oi, cl_int{0}, cl_int{0}, cl_int{0}, cl_int{1}, cl_int{1});
-        last = output.launch(q, ocl::Range(out, O), ocl::Range(1, 1), {}, m, l.oi, l.bias, l.out, r, l.resNs, n, t0,
-                             ty0, nty, out);
+        last = main.run(q, v, C, m, n, t0, ty0, nf, nty, blocks);
+        if (second)
+          last = second->run(q, scratch.channels(int64_t{16} * companion->c0, vCount - int64_t{16} * companion->c0),
+                             C, scratch.channels(vCount + mCount, m2Count), n, t0, ty0, nf, nty, blocks);
       }
   return last;
 }

@@ -27,9 +27,25 @@ size_t fusedLocalBytes(int inChannels);
 std::vector<float> transformWeights(const std::vector<float>& weight, int outChannels, int inChannels, int kt,
                                     int ob);
 
+// A second layer of the same geometry over channels c0 … C−1 of the main layer's input, with
+// its own weights (transformWeights, blocked by plan.ob), bias, residual, activation
+// and output (launch.x and launch.xi unused): run() multiplies it from the same
+// transformed input. The GRU's convq reads concat(r·h, x): its x half beside convz and
+// convr, which read concat(h, x), saves transforming x twice (net/raft_family/conv_gru.h).
+struct Companion {
+  const ConvPlan& plan;
+  Act act;
+  const ConvLaunch& launch;
+  int c0;
+};
+
+// Whether run() can take a companion beside plan p: the staged passes (a fused plan
+// keeps its transformed input in local memory).
+bool takesCompanion(const ConvPlan& p);
+
 // out = act(conv(x) + bias + res), as ConvCore::run, with the weights of
-// transformWeights.
+// transformWeights; and the companion's, where given (takesCompanion(p)).
 ::cl::Event run(ocl::Queue& q, const ConvPlan& p, const ConvGeometry& g, Act act, const ConvLaunch& l,
-                const ocl::Events& wait);
+                const ocl::Events& wait, const Companion* companion = nullptr);
 
 }  // namespace bidacl::ops::winograd

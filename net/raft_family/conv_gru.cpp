@@ -22,14 +22,28 @@ ops::Conv2d stackedGates(ocl::Runtime& rt, const ParamScope& scope, const ocl::S
   return ops::Conv2d(rt, w, b);
 }
 
+// Input channels [c0, c0 + count) of a (O, C, kh, kw) weight.
+ref::HostTensor inputChannels(const ref::HostTensor& w, int c0, int count) {
+  const int64_t O = w.dim(0), C = w.dim(1), taps = w.dim(2) * w.dim(3);
+  ref::HostTensor part({O, count, w.dim(2), w.dim(3)});
+  for (int64_t o = 0; o < O; ++o)
+    std::copy_n(w.data.begin() + (o * C + c0) * taps, count * taps, part.data.begin() + o * count * taps);
+  return part;
+}
+
 }  // namespace
 
 ConvGRU::ConvGRU(ocl::Runtime& rt, const ParamScope& scope, int hidden, int input, int kh, int kw,
                  const std::string& suffix)
+    : ConvGRU(rt, scope, hidden, input, kh, kw, suffix,
+              scope.sub("convq" + suffix).get("weight", {hidden, hidden + input, kh, kw})) {}
+
+ConvGRU::ConvGRU(ocl::Runtime& rt, const ParamScope& scope, int hidden, int input, int kh, int kw,
+                 const std::string& suffix, const ref::HostTensor& q)
     : hidden_(hidden),
       zr_(stackedGates(rt, scope, {hidden, hidden + input, kh, kw}, suffix)),
-      q_(rt, scope.sub("convq" + suffix).get("weight", {hidden, hidden + input, kh, kw}),
-         scope.sub("convq" + suffix).get("bias", {hidden})) {}
+      qx_(rt, inputChannels(q, hidden, input)),
+      qh_(rt, inputChannels(q, 0, hidden), scope.sub("convq" + suffix).get("bias", {hidden})) {}
 
 ::cl::Event ConvGRU::forward(ocl::Queue& q, const ocl::Tensor& h, const ocl::Tensor& hx, const ocl::Tensor* context,
                              const ocl::Events& wait) const {
@@ -44,13 +58,14 @@ ConvGRU::ConvGRU(ocl::Runtime& rt, const ParamScope& scope, int hidden, int inpu
                                 std::to_string(zr_.inChannels() - hidden_) + " input channels");
   const ocl::Tensor scratch = hx.channels(0, hidden_);
   ops::copy(q, h, scratch, wait);
-  ocl::Tensor zr(*q.runtime, {hs[0], 2 * hidden_, hs[2], hs[3]});
+  ocl::Tensor zr(*q.runtime, {hs[0], 2 * hidden_, hs[2], hs[3]}), qv(*q.runtime, hs);
   const ocl::Tensor czr = context ? context->channels(0, 2 * hidden_) : ocl::Tensor();
-  zr_.forward(q, hx, zr, ops::Act::Sigmoid, context ? &czr : nullptr);
-  ops::mul(q, zr.channels(hidden_, hidden_), h, scratch);
-  ocl::Tensor qv(*q.runtime, hs);
   const ocl::Tensor cq = context ? context->channels(2 * hidden_, hidden_) : ocl::Tensor();
-  q_.forward(q, hx, qv, ops::Act::Tanh, context ? &cq : nullptr);
+  // qv = convq's x half + cq, from the transformed hx of convz and convr where it can.
+  zr_.forwardBeside(q, hx, zr, ops::Act::Sigmoid, context ? &czr : nullptr, qx_, hidden_, qv, ops::Act::None,
+                    context ? &cq : nullptr);
+  ops::mul(q, zr.channels(hidden_, hidden_), h, scratch);
+  qh_.forward(q, scratch, qv, ops::Act::Tanh, &qv);
   return ops::gruCombine(q, h, zr.channels(0, hidden_), qv);
 }
 

@@ -13,7 +13,9 @@ using checkpoint::ParamScope;
 //   h = (1 − z)·h + z·q,
 // the context terms (cz, cr, cq) only in RAFT-Stereo. Keys `convz<suffix>`,
 // `convr<suffix>`, `convq<suffix>`, each (hidden, hidden + input, kh, kw). convz and
-// convr run as one convolution of 2·hidden outputs (they read the same input).
+// convr run as one convolution of 2·hidden outputs (they read the same input); convq
+// as its x half, beside them (ConvLayer::forwardBeside: x is transformed once), and its
+// r·h half, which adds the bias and the x half: q = tanh((convq_h(r·h) + b) + (convq_x(x) + cq)).
 class ConvGRU {
  public:
   ConvGRU(ocl::Runtime& rt, const ParamScope& scope, int hidden, int input, int kh = 3, int kw = 3,
@@ -29,8 +31,11 @@ class ConvGRU {
                       const ocl::Events& wait = {}) const;
 
  private:
+  ConvGRU(ocl::Runtime& rt, const ParamScope& scope, int hidden, int input, int kh, int kw, const std::string& suffix,
+          const ref::HostTensor& q);
+
   int hidden_;
-  ops::Conv2d zr_, q_;
+  ops::Conv2d zr_, qx_, qh_;
 };
 
 }  // namespace bidacl::net
