@@ -158,7 +158,6 @@ ConvPlan ConvLayer::plan(const ocl::Shape& input) const {
           "a layer beside one of " + std::to_string(in_) + " input channels reads channels c0 … of its input, c0 " +
               std::to_string(c0) + ", input " + ocl::shapeString(x.shape()));
   const Tensor rest = x.channels(c0, in_ - c0);
-  requireRank(s_.op, x, s_.rank, "input");
   checkForward(s_.op, x, out, residual, s_.rank, in_, outputShape(x.shape()));
   checkForward(other.s_.op, rest, otherOut, otherResidual, other.s_.rank, other.in_, other.outputShape(rest.shape()));
   const Folded f = fold(x.shape(), &x, &out), f2 = other.fold(rest.shape(), &rest, &otherOut);
