@@ -81,13 +81,14 @@ OpCase convCase(std::string op, std::string name, const ConvSpec& s) {
 
 OpCase besideCase(std::string name, const ConvSpec& s, int c0, int otherOut, ops::Act otherAct) {
   const int64_t C = s.x[1], taps = s.w[2] * s.w[3];
-  const float bound = 1.f / std::sqrt(static_cast<float>(C * taps)), bound2 = 1.f / std::sqrt(static_cast<float>((C - c0) * taps));
+  const auto bound = [&](int64_t fan) { return 1.f / std::sqrt(static_cast<float>(fan * taps)); };
   const ocl::Shape os = outputShape(s), ws2 = {otherOut, C - c0, s.w[2], s.w[3]};
   ocl::Shape os2 = os;
   os2[1] = otherOut;
   using Pair = std::shared_ptr<std::pair<ops::Conv2d, ops::Conv2d>>;
   return {"Conv2dBeside", std::move(name),
-          {input(s.x), input(s.w, -bound, bound), input({s.w[0]}, -0.5f, 0.5f), input(ws2, -bound2, bound2),
+          {input(s.x), input(s.w, -bound(C), bound(C)), input({s.w[0]}, -0.5f, 0.5f),
+           input(ws2, -bound(C - c0), bound(C - c0)),
            input({otherOut}, -0.5f, 0.5f), input(os2)},
           {output(os), output(os2)},
           [s, c0, otherAct](DeviceIo& io) {
