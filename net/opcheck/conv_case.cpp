@@ -80,28 +80,27 @@ OpCase convCase(std::string op, std::string name, const ConvSpec& s) {
 }
 
 OpCase besideCase(std::string name, const ConvSpec& s, int c0, int otherOut, ops::Act otherAct) {
-  const int64_t C = s.x[1], taps = s.w[2] * s.w[3];
+  int64_t taps = 1;
+  for (size_t i = 2; i < s.w.size(); ++i) taps *= s.w[i];
+  const int64_t C = s.x[1];
   const auto bound = [&](int64_t fan) { return 1.f / std::sqrt(static_cast<float>(fan * taps)); };
-  const ocl::Shape os = outputShape(s), ws2 = {otherOut, C - c0, s.w[2], s.w[3]};
-  ocl::Shape os2 = os;
-  os2[1] = otherOut;
-  using Pair = std::shared_ptr<std::pair<ops::Conv2d, ops::Conv2d>>;
-  return {"Conv2dBeside", std::move(name),
+  ConvSpec other = s;
+  other.w[0] = otherOut;
+  other.w[1] = C - c0;
+  const ocl::Shape os = outputShape(s), os2 = outputShape(other);
+  using Pair = std::shared_ptr<std::pair<Layer, Layer>>;
+  return {s.x.size() == 5 ? "Conv3dBeside" : "Conv2dBeside", std::move(name),
           {input(s.x), input(s.w, -bound(C), bound(C)), input({s.w[0]}, -0.5f, 0.5f),
-           input(ws2, -bound(C - c0), bound(C - c0)),
-           input({otherOut}, -0.5f, 0.5f), input(os2)},
+           input(other.w, -bound(C - c0), bound(C - c0)), input({otherOut}, -0.5f, 0.5f), input(os2)},
           {output(os), output(os2)},
-          [s, c0, otherAct](DeviceIo& io) {
-            if (!io.cache.has_value()) {
-              ops::Conv2dOptions o;
-              o.plan = s.plan;
-              io.cache = std::make_shared<std::pair<ops::Conv2d, ops::Conv2d>>(
-                  ops::Conv2d(io.rt, io.host[1], io.host[2], o), ops::Conv2d(io.rt, io.host[3], io.host[4], o));
-            }
+          [s, other, c0, otherAct](DeviceIo& io) {
+            if (!io.cache.has_value())
+              io.cache = std::make_shared<std::pair<Layer, Layer>>(makeLayer(s, io.rt, io.host[1], io.host[2]),
+                                                                   makeLayer(other, io.rt, io.host[3], io.host[4]));
             const auto& layers = *std::any_cast<Pair&>(io.cache);
-            layers.first.forwardBeside(io.q, io.in[0], io.out[0], s.act, nullptr, layers.second, c0, io.out[1],
-                                       otherAct, &io.in[5]);
-            io.note = layers.first.plan(s.x).describe();
+            layers.first->forwardBeside(io.q, io.in[0], io.out[0], s.act, nullptr, *layers.second, c0, io.out[1],
+                                        otherAct, &io.in[5]);
+            io.note = layers.first->plan(s.x).describe();
           },
           [s, c0, otherAct](const Hosts& h) {
             const HostTensor rest = ref::channelSlice(h[0], c0, h[0].dim(1) - c0);
@@ -109,7 +108,7 @@ OpCase besideCase(std::string name, const ConvSpec& s, int c0, int otherOut, ops
                          ref::conv3d(rest, h[3], h[4], strides(s), pads(s), 1, otherAct, &h[5])};
           },
           s.inSmall, winogradOnCpu(s) ? 4e-5 : 1e-5,
-          {2.0 * taps * (C * s.w[0] + (C - c0) * otherOut) * ocl::shapeCount(os) / s.w[0]}};
+          {2.0 * taps * (C * ocl::shapeCount(os) + (C - c0) * ocl::shapeCount(os2))}};
 }
 
 }  // namespace bidacl::opcheck

@@ -34,9 +34,10 @@ struct ConvSpec {
 // FLOPs per output element and times the forward pass alone (the layer is built once).
 OpCase convCase(std::string op, std::string name, const ConvSpec& s);
 
-// ConvLayer::forwardBeside: s's layer, and beside it a layer of otherOut outputs, the
-// same kernel, act otherAct and a residual over the input's channels c0 … (plan: both
-// layers'), against two reference convolutions. s takes no residual or views here.
+// ConvLayer::forwardBeside: s's layer (Conv2d or Conv3d), and beside it a layer of
+// otherOut outputs, the same kernel and plan, act otherAct and a residual over the
+// input's channels c0 …, against two reference convolutions. s takes no residual or
+// views here.
 OpCase besideCase(std::string name, const ConvSpec& s, int c0, int otherOut, ops::Act otherAct);
 
 }  // namespace bidacl::opcheck

@@ -198,8 +198,8 @@ std::vector<OpCase> convCases() {
   cases.push_back(foldCase());
   // A second layer beside a staged Winograd one, from its transformed input (the GRUs'
   // convq beside convz and convr): forced plans over partial tiles, blocks and channel
-  // blocks in two chunks, one that runs apart (a fused plan), and the planner's choice
-  // at the size of RAFT-Stereo's 1/16 GRU.
+  // blocks in two chunks, one that runs apart (a fused plan), the planner's choice at
+  // the size of RAFT-Stereo's 1/16 GRU, and 3×3×3 (taps over frames).
   cases.push_back(besideCase("(2,20,9,37) O24 beside c0 7 O10", Spec({2, 20, 9, 37}, {24, 20, 3, 3}, Act::Sigmoid)
                                                                      .force(plan(P::Winograd, 16, 6, 1, 1)).small(),
                              7, 10, Act::Tanh));
@@ -208,6 +208,11 @@ std::vector<OpCase> convCases() {
                              Act::None));
   cases.push_back(besideCase("(1,256,16,32) O256 beside c0 128 O128", Spec({1, 256, 16, 32}, {256, 256, 3, 3},
                                                                           Act::Sigmoid), 128, 128, Act::None));
+  cases.push_back(besideCase("(2,24,5,9,37) 3x3x3 O20 beside c0 9 O7",
+                             Spec({2, 24, 5, 9, 37}, {20, 24, 3, 3, 3}, Act::ReLU)
+                                 .force(plan(P::Winograd, 16, 6, 1, 1))
+                                 .small(),
+                             9, 7, Act::Tanh));
   // IGEV's: spx heads 2-D 64→9 with bias, hourglass 3-D 48→32, 16→8 (and one width, odd
   // channel counts, views; rows of several 8-input blocks and a partial one).
   const std::vector<TransposeSpec> transposed = {
