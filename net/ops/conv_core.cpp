@@ -189,13 +189,9 @@ ConvPlan ConvCore::plan(const ConvImages& xi, const ConvImages& oi) const {
 
 bool ConvCore::sharesInput(const ConvCore& other, const ConvImages& xi, const ConvImages& oi,
                            const ConvImages& otherOi) const {
-  const ConvGeometry& a = g_;
-  const ConvGeometry& b = other.g_;
-  const bool sameGeometry = a.kt == b.kt && a.kh == b.kh && a.kw == b.kw && a.st == b.st && a.sh == b.sh &&
-                            a.sw == b.sw && a.pt == b.pt && a.ph == b.ph && a.pw == b.pw && a.groups == b.groups;
   const bool sameExtent = oi.n == otherOi.n && oi.t == otherOi.t && oi.h == otherOi.h && oi.w == otherOi.w;
   // Only fixed plans: a GPU's are chosen per shape by measurement.
-  return fixed_ && other.fixed_ && sameGeometry && sameExtent && other.cin_ < cin_ &&
+  return fixed_ && other.fixed_ && g_ == other.g_ && sameExtent && other.cin_ < cin_ &&
          winograd::takesCompanion(plan(xi, oi)) && other.plan(xi, otherOi).path == ConvPlan::Path::Winograd;
 }
 

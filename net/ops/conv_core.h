@@ -29,6 +29,10 @@ struct ConvGeometry {
   cl_int st = 1, sh = 1, sw = 1;
   cl_int pt = 0, ph = 0, pw = 0;
   cl_int groups = 1;
+  bool operator==(const ConvGeometry& o) const {
+    return kt == o.kt && kh == o.kh && kw == o.kw && st == o.st && sh == o.sh && sw == o.sw && pt == o.pt &&
+           ph == o.ph && pw == o.pw && groups == o.groups;
+  }
 };
 
 // One launch of a layer as its CPU paths (Winograd, im2col) see it: the input, the

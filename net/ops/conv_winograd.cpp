@@ -109,7 +109,6 @@ std::vector<float> transformWeights(const std::vector<float>& weight, int outCha
 
 bool takesCompanion(const ConvPlan& p) { return p.path == ConvPlan::Path::Winograd && !p.fused; }
 
-
 ::cl::Event run(ocl::Queue& q, const ConvPlan& p, const ConvGeometry& g, Act act, const ConvLaunch& l,
                 const ocl::Events& wait, const Companion* companion) {
   if (p.fused) return runFused(q, p, g, act, l, wait);
